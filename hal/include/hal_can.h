@@ -1,0 +1,95 @@
+/* HAL CAN interface (shape after Zephyr's CAN API, link-time backend
+ * selection after NASA OSAL).
+ *
+ * A bus is a small index into a static table, returned by hal_can_open().
+ * Life cycle per bus:  open -> add_filter* -> start -> {send, poll, recv,
+ * wait, get_state}* -> close.  Filters may be added only before start.
+ * Receive is polled: hal_can_poll() drains at most BOARD_CAN_POLL_MAX_FRAMES
+ * frames from the OS into the bus's static queue, hal_can_recv() pops one.
+ * hal_can_send() never blocks.  Error frames are delivered through the queue
+ * with HAL_CAN_FLAG_ERR and also update the bus state and counters.
+ *
+ * The backend (socketcan, loopback, uxbus) is chosen by the board at link
+ * time; hal/common checks every argument and owns the tables, then calls
+ * exactly one hal_can_impl_* backend.
+ */
+#ifndef HAL_CAN_H
+#define HAL_CAN_H
+
+#include <stdint.h>
+
+#include "hal_status.h"
+
+#define HAL_CAN_MAX_DLC 8u
+
+/* Frame flags. */
+#define HAL_CAN_FLAG_EXT 0x01u /* 29-bit identifier */
+#define HAL_CAN_FLAG_RTR 0x02u /* remote request */
+#define HAL_CAN_FLAG_ERR 0x04u /* error frame (id holds CAN_ERR_* class bits) */
+
+#define HAL_CAN_STD_ID_MASK 0x7FFu
+#define HAL_CAN_EXT_ID_MASK 0x1FFFFFFFu
+
+typedef struct {
+    uint32_t id;                     /* 11- or 29-bit identifier */
+    uint8_t dlc;                     /* 0..8 */
+    uint8_t flags;                   /* HAL_CAN_FLAG_* */
+    uint8_t data[HAL_CAN_MAX_DLC];   /* payload; bytes past dlc are zero */
+    uint64_t ts_ns;                  /* receive time, CLOCK_REALTIME ns (kernel
+                                        timestamp where the backend has one) */
+} hal_can_frame_t;
+
+/* Acceptance filter: a frame passes when (frame.id & mask) == (id & mask) and
+ * its EXT flag equals the filter's.  A bus without filters accepts all. */
+typedef struct {
+    uint32_t id;
+    uint32_t mask;
+    uint8_t flags; /* HAL_CAN_FLAG_EXT to match extended frames */
+} hal_can_filter_t;
+
+typedef enum {
+    HAL_CAN_STATE_STOPPED = 0,
+    HAL_CAN_STATE_ERROR_ACTIVE,
+    HAL_CAN_STATE_ERROR_WARNING,
+    HAL_CAN_STATE_ERROR_PASSIVE,
+    HAL_CAN_STATE_BUS_OFF
+} hal_can_state_t;
+
+typedef struct {
+    uint32_t tx_frames;      /* frames handed to the OS/bus */
+    uint32_t tx_dropped;     /* send refused: path full (HAL_E_AGAIN) */
+    uint32_t tx_errors;      /* send failed otherwise */
+    uint32_t rx_frames;      /* data frames queued */
+    uint32_t rx_overflow;    /* frames lost because the static queue was full */
+    uint32_t rx_filtered;    /* frames dropped by acceptance filters (software) */
+    uint32_t error_frames;   /* error frames received */
+    uint32_t bus_off_events; /* transitions into bus-off */
+    uint8_t tx_err_count;    /* controller TEC where known, else 0 */
+    uint8_t rx_err_count;    /* controller REC where known, else 0 */
+} hal_can_counters_t;
+
+typedef uint8_t hal_can_bus_t; /* index into the HAL's static bus table */
+
+/* Open interface IFNAME (e.g. "vcan0", or a uxbus name "ecu1") -> *bus. */
+HAL_MUST_CHECK hal_status_t hal_can_open(const char *ifname, hal_can_bus_t *bus);
+/* Add an acceptance filter; only between open and start. */
+HAL_MUST_CHECK hal_status_t hal_can_add_filter(hal_can_bus_t bus, const hal_can_filter_t *flt);
+HAL_MUST_CHECK hal_status_t hal_can_start(hal_can_bus_t bus);
+/* Non-blocking send; HAL_E_AGAIN when the transmit path is full. */
+HAL_MUST_CHECK hal_status_t hal_can_send(hal_can_bus_t bus, const hal_can_frame_t *frame);
+/* Drain up to BOARD_CAN_POLL_MAX_FRAMES frames into the static queue;
+ * *n_rx (may be NULL) gets how many were queued.  HAL_E_OVERFLOW when
+ * frames were lost since the last poll (they are counted). */
+HAL_MUST_CHECK hal_status_t hal_can_poll(hal_can_bus_t bus, uint32_t *n_rx);
+/* Pop the oldest queued frame; HAL_E_AGAIN when the queue is empty. */
+HAL_MUST_CHECK hal_status_t hal_can_recv(hal_can_bus_t bus, hal_can_frame_t *frame);
+/* Block until a frame can be read on BUS, or TIMEOUT_NS passes
+ * (HAL_E_TIMEOUT).  Returns at once when the queue is not empty. */
+HAL_MUST_CHECK hal_status_t hal_can_wait(hal_can_bus_t bus, uint64_t timeout_ns);
+HAL_MUST_CHECK hal_status_t hal_can_get_state(hal_can_bus_t bus, hal_can_state_t *state,
+                                              hal_can_counters_t *counters);
+/* Interface name the bus was opened with. */
+const char *hal_can_name(hal_can_bus_t bus);
+HAL_MUST_CHECK hal_status_t hal_can_close(hal_can_bus_t bus);
+
+#endif /* HAL_CAN_H */
