@@ -1,0 +1,86 @@
+/* Rig bus I/O with logging (see rig_bus.h). */
+#include "rig_bus.h"
+
+#include <stdio.h>
+#include <string.h>
+
+#include "hal_time.h"
+
+int rig_bus_open(rig_bus_t *rb, const char *ifname, rig_canlog_t *log)
+{
+    memset(rb, 0, sizeof *rb);
+    hal_status_t st = hal_can_open(ifname, &rb->bus);
+    if (st != HAL_OK) {
+        fprintf(stderr, "rig: cannot open CAN interface '%s': %s\n", ifname, hal_status_str(st));
+        return -1;
+    }
+    st = hal_can_start(rb->bus);
+    if (st != HAL_OK) {
+        fprintf(stderr, "rig: cannot start CAN interface '%s': %s\n", ifname, hal_status_str(st));
+        (void)hal_can_close(rb->bus);
+        return -1;
+    }
+    rb->open = true;
+    snprintf(rb->ifname, sizeof rb->ifname, "%s", ifname);
+    rb->log = log;
+    return 0;
+}
+
+int rig_bus_send(rig_bus_t *rb, const hal_can_frame_t *frame)
+{
+    hal_status_t st = hal_can_send(rb->bus, frame);
+    if (st != HAL_OK) {
+        rb->tx_failed++;
+        return -1;
+    }
+    rb->tx_frames++;
+    if (rb->log != NULL) {
+        rig_canlog_write(rb->log, hal_time_real_ns(), rb->ifname, frame);
+    }
+    return 0;
+}
+
+int rig_bus_recv(rig_bus_t *rb, hal_can_frame_t *frame)
+{
+    hal_status_t st = hal_can_recv(rb->bus, frame);
+    if (st == HAL_E_AGAIN) {
+        uint32_t n = 0u;
+        st = hal_can_poll(rb->bus, &n);
+        if ((st != HAL_OK) && (st != HAL_E_OVERFLOW)) {
+            return -1;
+        }
+        st = hal_can_recv(rb->bus, frame);
+    }
+    if (st == HAL_E_AGAIN) {
+        return 0;
+    }
+    if (st != HAL_OK) {
+        return -1;
+    }
+    rb->rx_frames++;
+    if ((frame->flags & HAL_CAN_FLAG_ERR) != 0u) {
+        rb->rx_errors++;
+    }
+    if (rb->log != NULL) {
+        rig_canlog_write(rb->log, (frame->ts_ns != 0u) ? frame->ts_ns : hal_time_real_ns(),
+                         rb->ifname, frame);
+    }
+    return 1;
+}
+
+int rig_bus_wait(rig_bus_t *rb, uint64_t timeout_ns)
+{
+    hal_status_t st = hal_can_wait(rb->bus, timeout_ns);
+    if (st == HAL_OK) {
+        return 1;
+    }
+    return (st == HAL_E_TIMEOUT) ? 0 : -1;
+}
+
+void rig_bus_close(rig_bus_t *rb)
+{
+    if (rb->open) {
+        (void)hal_can_close(rb->bus);
+        rb->open = false;
+    }
+}

@@ -1,0 +1,34 @@
+/* Rig bus I/O: every frame the rig sends or receives passes here, so every
+ * frame is written to the candump-format log of the run. */
+#ifndef RIG_BUS_H
+#define RIG_BUS_H
+
+#include <stdbool.h>
+#include <stdint.h>
+
+#include "hal_can.h"
+#include "rig_canlog.h"
+
+typedef struct {
+    hal_can_bus_t bus;
+    bool open;
+    char ifname[32];
+    rig_canlog_t *log; /* shared run log, may be NULL */
+    uint64_t tx_frames;
+    uint64_t tx_failed;
+    uint64_t rx_frames;
+    uint64_t rx_errors; /* error frames seen */
+} rig_bus_t;
+
+/* Open and start IFNAME; prints a clear message and returns -1 on failure. */
+int rig_bus_open(rig_bus_t *rb, const char *ifname, rig_canlog_t *log);
+/* Send (non-blocking) and log; returns 0 or -1 (counted). */
+int rig_bus_send(rig_bus_t *rb, const hal_can_frame_t *frame);
+/* Pop one received frame (after polling the OS) and log it; returns 1 when a
+ * frame was stored in *frame, 0 when none is waiting, -1 on error. */
+int rig_bus_recv(rig_bus_t *rb, hal_can_frame_t *frame);
+/* Wait up to timeout_ns for a frame; 1 when one is ready, 0 on timeout, -1 error. */
+int rig_bus_wait(rig_bus_t *rb, uint64_t timeout_ns);
+void rig_bus_close(rig_bus_t *rb);
+
+#endif /* RIG_BUS_H */

@@ -1,0 +1,33 @@
+/* candump-format CAN log writer: one line per frame,
+ *   (seconds.microseconds) iface ID#DATA
+ * exactly as `candump -L` writes and `canplayer` replays: 3 hex digits for a
+ * standard ID, 8 for an extended or error frame (with the CAN_EFF_FLAG /
+ * CAN_ERR_FLAG bits folded in as SocketCAN does), upper-case hex data,
+ * "R" for a remote frame. */
+#ifndef RIG_CANLOG_H
+#define RIG_CANLOG_H
+
+#include <stddef.h>
+#include <stdint.h>
+#include <stdio.h>
+
+#include "hal_can.h"
+
+typedef struct {
+    FILE *fp;
+    uint64_t lines;
+    int write_error; /* errno of the first failed write, 0 when none */
+} rig_canlog_t;
+
+/* Format one frame into BUF (no newline); returns the length, or -1 when BUF
+ * is too small.  ts_ns is CLOCK_REALTIME nanoseconds. */
+int rig_canlog_format(char *buf, size_t size, uint64_t ts_ns, const char *iface,
+                      const hal_can_frame_t *frame);
+/* Open PATH for writing (truncate). 0 on success, -1 with errno. */
+int rig_canlog_open(rig_canlog_t *log, const char *path);
+void rig_canlog_write(rig_canlog_t *log, uint64_t ts_ns, const char *iface,
+                      const hal_can_frame_t *frame);
+/* Flush and close; returns 0, or -1 when any write failed. */
+int rig_canlog_close(rig_canlog_t *log);
+
+#endif /* RIG_CANLOG_H */
