@@ -30,6 +30,11 @@
 #define HAL_CAN_STD_ID_MASK 0x7FFu
 #define HAL_CAN_EXT_ID_MASK 0x1FFFFFFFu
 
+/* Longest interface / bus name accepted by hal_can_open (characters, without
+ * the terminating NUL).  Names are 1..HAL_CAN_NAME_MAX characters of
+ * [A-Za-z0-9_.:-]; a backend may accept fewer (SocketCAN: 15). */
+#define HAL_CAN_NAME_MAX 31u
+
 typedef struct {
     uint32_t id;                     /* 11- or 29-bit identifier */
     uint8_t dlc;                     /* 0..8 */
@@ -66,6 +71,10 @@ typedef struct {
     uint32_t bus_off_events; /* transitions into bus-off */
     uint8_t tx_err_count;    /* controller TEC where known, else 0 */
     uint8_t rx_err_count;    /* controller REC where known, else 0 */
+    uint32_t tx_peer_drops;  /* uxbus: copies of a sent frame not delivered to one
+                                peer because its queue was full */
+    uint32_t rx_malformed;   /* received datagrams/frames that were not a valid
+                                classic CAN frame (discarded) */
 } hal_can_counters_t;
 
 typedef uint8_t hal_can_bus_t; /* index into the HAL's static bus table */
@@ -88,7 +97,7 @@ HAL_MUST_CHECK hal_status_t hal_can_recv(hal_can_bus_t bus, hal_can_frame_t *fra
 HAL_MUST_CHECK hal_status_t hal_can_wait(hal_can_bus_t bus, uint64_t timeout_ns);
 HAL_MUST_CHECK hal_status_t hal_can_get_state(hal_can_bus_t bus, hal_can_state_t *state,
                                               hal_can_counters_t *counters);
-/* Interface name the bus was opened with. */
+/* Interface name the bus was opened with ("" when BUS is not open). */
 const char *hal_can_name(hal_can_bus_t bus);
 HAL_MUST_CHECK hal_status_t hal_can_close(hal_can_bus_t bus);
 

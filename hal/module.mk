@@ -1,0 +1,15 @@
+# HAL: one static library per CAN backend, each holding the shared layer
+# (hal/common), the POSIX time/watchdog/fd helpers (hal/posix) and exactly one
+# hal_can_impl_* backend.  Programs link $(HAL_LIB), the board's choice.
+HAL_COMMON_SRCS := hal/common/hal_can.c hal/common/hal_can_wire.c hal/common/hal_log.c
+HAL_POSIX_SRCS  := hal/posix/hal_time.c hal/posix/hal_wdg.c hal/posix/hal_posix_io.c
+HAL_CFLAGS      := -Ihal/common -Ihal/posix
+
+$(eval $(call static_lib,hal_socketcan,$(HAL_COMMON_SRCS) $(HAL_POSIX_SRCS) hal/socketcan/hal_can_socketcan.c,$(HAL_CFLAGS)))
+$(eval $(call static_lib,hal_loopback,$(HAL_COMMON_SRCS) $(HAL_POSIX_SRCS) hal/loopback/hal_can_loopback.c,$(HAL_CFLAGS)))
+$(eval $(call static_lib,hal_uxbus,$(HAL_COMMON_SRCS) $(HAL_POSIX_SRCS) hal/uxbus/hal_can_uxbus.c,$(HAL_CFLAGS)))
+
+# The library app/ and sim_host/ link for this board.
+HAL_LIB := hal_$(BOARD_HAL_CAN)
+# Include path for the backend test hooks (hal_can_loopback.h, hal_can_uxbus.h).
+HAL_TEST_CFLAGS := -Ihal/loopback -Ihal/uxbus -Ihal/socketcan

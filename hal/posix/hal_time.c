@@ -1,0 +1,49 @@
+/* HAL time on POSIX: CLOCK_MONOTONIC for control, CLOCK_REALTIME for logs,
+ * absolute sleeps so that a periodic schedule never drifts. */
+#include "hal_time.h"
+
+#include <errno.h>
+#include <time.h>
+
+#include "hal_log.h"
+
+/* clock_nanosleep is restarted after a signal at most this many times. */
+#define HAL_TIME_MAX_EINTR 100000u
+
+static uint64_t hal_time_ts_ns(const struct timespec *ts)
+{
+    return (uint64_t)ts->tv_sec * HAL_NS_PER_S + (uint64_t)ts->tv_nsec;
+}
+
+uint64_t hal_time_mono_ns(void)
+{
+    struct timespec ts;
+    (void)clock_gettime(CLOCK_MONOTONIC, &ts);
+    return hal_time_ts_ns(&ts);
+}
+
+uint64_t hal_time_real_ns(void)
+{
+    struct timespec ts;
+    (void)clock_gettime(CLOCK_REALTIME, &ts);
+    return hal_time_ts_ns(&ts);
+}
+
+hal_status_t hal_time_sleep_until_ns(uint64_t abs_ns)
+{
+    struct timespec ts;
+    ts.tv_sec = (time_t)(abs_ns / HAL_NS_PER_S);
+    ts.tv_nsec = (long)(abs_ns % HAL_NS_PER_S);
+    for (uint32_t i = 0u; i < HAL_TIME_MAX_EINTR; i++) {
+        int rc = clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &ts, NULL);
+        if (rc == 0) {
+            return HAL_OK;
+        }
+        if (rc != EINTR) {
+            hal_log("time: clock_nanosleep failed (errno %d)", rc);
+            return HAL_E_IO;
+        }
+    }
+    hal_log("time: clock_nanosleep interrupted %u times", HAL_TIME_MAX_EINTR);
+    return HAL_E_IO;
+}

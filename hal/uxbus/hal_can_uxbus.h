@@ -1,0 +1,46 @@
+/* uxbus CAN backend: a CAN bus made of UNIX-domain sockets, for hosts whose
+ * kernel has no CAN.  See docs/hal.md for the design.  The wire carries a
+ * byte-identical struct can_frame (16 bytes) per SOCK_SEQPACKET record;
+ * membership records are 8 bytes (hal_uxbus_hello_t). */
+#ifndef HAL_CAN_UXBUS_H
+#define HAL_CAN_UXBUS_H
+
+#include <stdint.h>
+#include <sys/socket.h>
+#include <sys/un.h>
+
+#include "hal_status.h"
+
+#ifdef BOARD_UXBUS_MAX_SLOTS
+#define HAL_UXBUS_MAX_SLOTS BOARD_UXBUS_MAX_SLOTS
+#else
+#define HAL_UXBUS_MAX_SLOTS 16u /* members per bus name (all processes) */
+#endif
+
+/* Environment variable whose value prefixes every abstract socket name, so
+ * that parallel test runs do not share buses. */
+#define HAL_UXBUS_NAMESPACE_ENV "PSSM_UXBUS_NAMESPACE"
+
+#define HAL_UXBUS_MAGIC0 'P'
+#define HAL_UXBUS_MAGIC1 'X'
+#define HAL_UXBUS_MAGIC2 'U'
+#define HAL_UXBUS_MAGIC3 'B'
+#define HAL_UXBUS_VERSION 1u
+#define HAL_UXBUS_HELLO_JOIN 1u  /* sender just started: (re)connect to it */
+#define HAL_UXBUS_HELLO_REPLY 2u /* sender answers a JOIN: connect if not yet */
+
+/* First record on every member-to-member connection. */
+typedef struct {
+    uint8_t magic[4]; /* "PXUB" */
+    uint8_t version;  /* HAL_UXBUS_VERSION */
+    uint8_t type;     /* HAL_UXBUS_HELLO_* */
+    uint8_t slot;     /* sender's slot, 0..HAL_UXBUS_MAX_SLOTS-1 */
+    uint8_t reserved; /* 0 */
+} hal_uxbus_hello_t;
+
+/* Abstract socket address of SLOT on bus BUS_NAME ("\0[<ns>/]pssm-uxbus/<bus>/<slot>"),
+ * honouring HAL_UXBUS_NAMESPACE_ENV.  HAL_E_INVAL when it does not fit. */
+HAL_MUST_CHECK hal_status_t hal_can_uxbus_address(const char *bus_name, uint32_t slot,
+                                                  struct sockaddr_un *addr, socklen_t *len);
+
+#endif /* HAL_CAN_UXBUS_H */
