@@ -49,6 +49,8 @@ endif
 # BOARD_FW_LDFLAGS (e.g. -static) and BOARD_STACK_BUDGET_BYTES.
 include boards/$(BOARD)/board.mk
 CFLAGS_COMMON += -Iboards/$(BOARD) $(BOARD_CFLAGS)
+# The HAL library of this board (hal/module.mk builds one per backend).
+HAL_LIB := hal_$(BOARD_HAL_CAN)
 
 .DEFAULT_GOAL := all
 ALL_TARGETS :=

@@ -3,6 +3,7 @@
 
 #include <string.h>
 
+#include "board_config.h"
 #include "decu_log.h"
 #include "decu_version.h"
 #include "hal_time.h"
@@ -409,6 +410,7 @@ int decu_app_lockstep_frame(decu_app_t *app, uint64_t timeout_ns)
         if (st == HAL_E_TIMEOUT) {
             app->cnt.sync_timeouts++;
             hal_wdg_kick(); /* the box is alive; the rig is the one that is late */
+            send_version(app); /* announce the box while no rig drives it */
             return 0;
         }
         if (st != HAL_OK) {
@@ -527,10 +529,16 @@ void decu_app_report(const decu_app_t *app)
 void decu_app_shutdown(decu_app_t *app)
 {
     if (app->cfg.watchdog_ms != 0u) {
-        (void)hal_wdg_stop();
+        const hal_status_t st = hal_wdg_stop();
+        if (st != HAL_OK) {
+            decu_log(DECU_LOG_WARN, "watchdog stop: %s", hal_status_str(st));
+        }
     }
     if (app->eng_open) {
-        (void)hal_can_close(app->eng_bus);
+        const hal_status_t st = hal_can_close(app->eng_bus);
+        if (st != HAL_OK) {
+            decu_log(DECU_LOG_WARN, "engine bus close: %s", hal_status_str(st));
+        }
         app->eng_open = false;
     }
 }

@@ -17,7 +17,9 @@ int rig_bus_open(rig_bus_t *rb, const char *ifname, rig_canlog_t *log)
     st = hal_can_start(rb->bus);
     if (st != HAL_OK) {
         fprintf(stderr, "rig: cannot start CAN interface '%s': %s\n", ifname, hal_status_str(st));
-        (void)hal_can_close(rb->bus);
+        if (hal_can_close(rb->bus) != HAL_OK) {
+            fprintf(stderr, "rig: closing '%s' failed too\n", ifname);
+        }
         return -1;
     }
     rb->open = true;
@@ -80,7 +82,9 @@ int rig_bus_wait(rig_bus_t *rb, uint64_t timeout_ns)
 void rig_bus_close(rig_bus_t *rb)
 {
     if (rb->open) {
-        (void)hal_can_close(rb->bus);
+        if (hal_can_close(rb->bus) != HAL_OK) {
+            fprintf(stderr, "rig: closing '%s' failed\n", rb->ifname);
+        }
         rb->open = false;
     }
 }
