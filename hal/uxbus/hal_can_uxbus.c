@@ -56,21 +56,15 @@ typedef struct {
     uint32_t burst; /* frames taken from cur in a row */
     uint64_t last_ts_ns;
     char name[HAL_CAN_NAME_MAX + 1u];
+    char ns[HAL_UXBUS_NS_MAX + 1u]; /* namespace prefix, fixed at open */
 } hal_ux_port_t;
 
 static hal_ux_port_t hal_ux_ports[BOARD_CAN_MAX_BUSES];
 
-hal_status_t hal_can_uxbus_address(const char *bus_name, uint32_t slot, struct sockaddr_un *addr,
-                                   socklen_t *len)
+/* Address of SLOT on BUS_NAME in namespace NS (may be NULL or ""). */
+static hal_status_t hal_ux_address(const char *ns, const char *bus_name, uint32_t slot,
+                                   struct sockaddr_un *addr, socklen_t *len)
 {
-    if (bus_name == NULL || addr == NULL || len == NULL || slot >= HAL_UXBUS_MAX_SLOTS) {
-        return HAL_E_INVAL;
-    }
-    const char *ns = getenv(HAL_UXBUS_NAMESPACE_ENV);
-    if (ns != NULL && strlen(ns) > HAL_UXBUS_NS_MAX) {
-        hal_log("uxbus: %s longer than %u characters", HAL_UXBUS_NAMESPACE_ENV, HAL_UXBUS_NS_MAX);
-        return HAL_E_INVAL;
-    }
     memset(addr, 0, sizeof(*addr));
     addr->sun_family = AF_UNIX;
     int n;
@@ -86,6 +80,31 @@ hal_status_t hal_can_uxbus_address(const char *bus_name, uint32_t slot, struct s
     }
     *len = (socklen_t)(offsetof(struct sockaddr_un, sun_path) + 1u + (size_t)n);
     return HAL_OK;
+}
+
+/* The namespace prefix from the environment; NULL when it is too long. */
+static const char *hal_ux_namespace(void)
+{
+    const char *ns = getenv(HAL_UXBUS_NAMESPACE_ENV);
+    if (ns == NULL) {
+        return "";
+    }
+    if (strlen(ns) > HAL_UXBUS_NS_MAX) {
+        hal_log("uxbus: %s longer than %u characters", HAL_UXBUS_NAMESPACE_ENV, HAL_UXBUS_NS_MAX);
+        return NULL;
+    }
+    return ns;
+}
+
+hal_status_t hal_can_uxbus_address(const char *bus_name, uint32_t slot, struct sockaddr_un *addr,
+                                   socklen_t *len)
+{
+    const char *ns = hal_ux_namespace();
+    if (ns == NULL || bus_name == NULL || addr == NULL || len == NULL ||
+        slot >= HAL_UXBUS_MAX_SLOTS) {
+        return HAL_E_INVAL;
+    }
+    return hal_ux_address(ns, bus_name, slot, addr, len);
 }
 
 static void hal_ux_close_fd(int *fd)
@@ -112,10 +131,15 @@ hal_status_t hal_can_impl_open(hal_can_bus_t bus, const char *ifname)
     hal_ux_port_t *p = &hal_ux_ports[bus];
     hal_ux_reset(p);
     (void)strncpy(p->name, ifname, HAL_CAN_NAME_MAX);
+    const char *ns = hal_ux_namespace();
+    if (ns == NULL) {
+        return HAL_E_INVAL;
+    }
+    (void)strncpy(p->ns, ns, HAL_UXBUS_NS_MAX);
     for (uint32_t s = 0u; s < HAL_UXBUS_MAX_SLOTS; s++) {
         struct sockaddr_un a;
         socklen_t alen;
-        if (hal_can_uxbus_address(ifname, s, &a, &alen) != HAL_OK) {
+        if (hal_ux_address(p->ns, ifname, s, &a, &alen) != HAL_OK) {
             hal_log("uxbus: open '%s': socket name too long", ifname);
             return HAL_E_INVAL;
         }
@@ -161,7 +185,7 @@ static void hal_ux_connect(hal_ux_port_t *p, uint32_t slot, uint8_t hello_type)
 {
     struct sockaddr_un a;
     socklen_t alen;
-    if (slot == p->slot || hal_can_uxbus_address(p->name, slot, &a, &alen) != HAL_OK) {
+    if (slot == p->slot || hal_ux_address(p->ns, p->name, slot, &a, &alen) != HAL_OK) {
         return;
     }
     hal_ux_close_fd(&p->out_fd[slot]);

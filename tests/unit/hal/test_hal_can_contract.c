@@ -650,6 +650,17 @@ static void test_no_kernel_can(void **state)
 }
 #endif
 
+/* After each test, also after a failed one: free the whole bus table. */
+static int close_all(void **state)
+{
+    (void)state;
+    for (uint32_t b = 0u; b < BOARD_CAN_MAX_BUSES; b++) {
+        hal_status_t st = hal_can_close((hal_can_bus_t)b); /* NOBUS when not open */
+        (void)st;
+    }
+    return 0;
+}
+
 int main(void)
 {
 #if defined(HAL_TEST_BACKEND_UXBUS)
@@ -658,20 +669,20 @@ int main(void)
     (void)setenv(HAL_UXBUS_NAMESPACE_ENV, ns, 1);
 #endif
     const struct CMUnitTest tests[] = {
-        cmocka_unit_test(test_status_str),
+        cmocka_unit_test_teardown(test_status_str, close_all),
 #if defined(HAL_TEST_BACKEND_SOCKETCAN)
-        cmocka_unit_test(test_no_kernel_can),
+        cmocka_unit_test_teardown(test_no_kernel_can, close_all),
 #endif
-        cmocka_unit_test(test_open_close),
-        cmocka_unit_test(test_table_full),
-        cmocka_unit_test(test_invalid_args),
-        cmocka_unit_test(test_names),
-        cmocka_unit_test(test_send_recv_exact),
-        cmocka_unit_test(test_filters),
-        cmocka_unit_test(test_overflow_bounded),
-        cmocka_unit_test(test_wait),
-        cmocka_unit_test(test_error_frames),
-        cmocka_unit_test(test_timestamps),
+        cmocka_unit_test_teardown(test_open_close, close_all),
+        cmocka_unit_test_teardown(test_table_full, close_all),
+        cmocka_unit_test_teardown(test_invalid_args, close_all),
+        cmocka_unit_test_teardown(test_names, close_all),
+        cmocka_unit_test_teardown(test_send_recv_exact, close_all),
+        cmocka_unit_test_teardown(test_filters, close_all),
+        cmocka_unit_test_teardown(test_overflow_bounded, close_all),
+        cmocka_unit_test_teardown(test_wait, close_all),
+        cmocka_unit_test_teardown(test_error_frames, close_all),
+        cmocka_unit_test_teardown(test_timestamps, close_all),
     };
     return cmocka_run_group_tests_name("hal_can_contract_" BACKEND_NAME, tests, NULL, NULL);
 }

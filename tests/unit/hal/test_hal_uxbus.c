@@ -1,1 +1,442 @@
-int main(void){return 0;}
+/* uxbus backend beyond the contract suite: several processes on one bus
+ * (fork), the exact bytes on the wire, peers that die, slot exhaustion and
+ * namespace isolation.  Children never use cmocka asserts: they report
+ * through their exit status. */
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <cmocka.h>
+
+#include <linux/can.h>
+#include <linux/can/error.h>
+#include <signal.h>
+#include <sys/socket.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include "board_config.h"
+#include "hal_can.h"
+#include "hal_can_uxbus.h"
+#include "hal_time.h"
+
+#define MS 1000000ull
+#define ID_READY 0x001u
+#define ID_PING 0x100u
+#define ID_PONG 0x101u
+#define ID_STOP 0x7FFu
+#define N_PING 5000u
+#define WINDOW 32u
+
+static char bus_name[40];
+static unsigned seq;
+
+static int setup_name(void **state)
+{
+    (void)state;
+    seq++;
+    (void)snprintf(bus_name, sizeof(bus_name), "ux%u", seq);
+    return 0;
+}
+
+static int close_all(void **state)
+{
+    (void)state;
+    for (uint32_t b = 0u; b < BOARD_CAN_MAX_BUSES; b++) {
+        hal_status_t st = hal_can_close((hal_can_bus_t)b); /* NOBUS when not open */
+        (void)st;
+    }
+    return 0;
+}
+
+static void nap_ns(uint64_t dt_ns)
+{
+    hal_status_t st = hal_time_sleep_until_ns(hal_time_mono_ns() + dt_ns);
+    (void)st;
+}
+
+static uint32_t get_u32(const uint8_t *d)
+{
+    return ((uint32_t)d[0] << 24) | ((uint32_t)d[1] << 16) | ((uint32_t)d[2] << 8) | d[3];
+}
+
+static void put_u32(uint8_t *d, uint32_t v)
+{
+    d[0] = (uint8_t)(v >> 24);
+    d[1] = (uint8_t)(v >> 16);
+    d[2] = (uint8_t)(v >> 8);
+    d[3] = (uint8_t)v;
+}
+
+static hal_can_frame_t frame(uint32_t id, uint32_t v)
+{
+    hal_can_frame_t f;
+    memset(&f, 0, sizeof(f));
+    f.id = id;
+    f.dlc = 4u;
+    put_u32(f.data, v);
+    return f;
+}
+
+/* Echo peer: announce, then answer every PING with a PONG carrying the same
+ * number until STOP.  Exit 0 when all went well. */
+static int echo_child(void)
+{
+    hal_can_bus_t b;
+    if (hal_can_open(bus_name, &b) != HAL_OK || hal_can_start(b) != HAL_OK) {
+        return 10;
+    }
+    uint64_t t_end = hal_time_mono_ns() + 20000u * MS;
+    uint32_t echoed = 0u;
+    int heard = 0;
+    while (hal_time_mono_ns() < t_end) {
+        if (!heard) {
+            hal_can_frame_t r = frame(ID_READY, 0u);
+            if (hal_can_send(b, &r) != HAL_OK) {
+                return 11;
+            }
+        }
+        hal_status_t st = hal_can_wait(b, 10u * MS);
+        if (st == HAL_E_TIMEOUT) {
+            continue;
+        }
+        if (st != HAL_OK) {
+            return 12;
+        }
+        hal_can_frame_t f;
+        while (hal_can_recv(b, &f) == HAL_OK) {
+            heard = 1;
+            if (f.id == ID_STOP) {
+                hal_can_counters_t c;
+                if (hal_can_get_state(b, NULL, &c) != HAL_OK) {
+                    return 13;
+                }
+                if (echoed != N_PING || c.tx_peer_drops != 0u || c.rx_overflow != 0u) {
+                    return 14;
+                }
+                return (hal_can_close(b) == HAL_OK) ? 0 : 15;
+            }
+            if (f.id == ID_PING) {
+                hal_can_frame_t p = frame(ID_PONG, get_u32(f.data));
+                if (hal_can_send(b, &p) != HAL_OK) {
+                    return 16;
+                }
+                echoed++;
+            }
+        }
+    }
+    return 17; /* timed out */
+}
+
+static int wait_child(pid_t pid, uint64_t timeout_ns)
+{
+    uint64_t t_end = hal_time_mono_ns() + timeout_ns;
+    int status = 0;
+    while (hal_time_mono_ns() < t_end) {
+        pid_t r = waitpid(pid, &status, WNOHANG);
+        if (r == pid) {
+            return WIFEXITED(status) ? WEXITSTATUS(status) : 100 + WTERMSIG(status);
+        }
+        nap_ns(5u * MS);
+    }
+    (void)kill(pid, SIGKILL);
+    (void)waitpid(pid, &status, 0);
+    return 99;
+}
+
+/* Wait for any frame with id ID on B (others are dropped). */
+static int await_id(hal_can_bus_t b, uint32_t id, uint64_t timeout_ns, hal_can_frame_t *out)
+{
+    uint64_t t_end = hal_time_mono_ns() + timeout_ns;
+    while (hal_time_mono_ns() < t_end) {
+        if (hal_can_wait(b, 10u * MS) != HAL_OK) {
+            continue;
+        }
+        hal_can_frame_t f;
+        while (hal_can_recv(b, &f) == HAL_OK) {
+            if (f.id == id) {
+                if (out != NULL) {
+                    *out = f;
+                }
+                return 1;
+            }
+        }
+    }
+    return 0;
+}
+
+static void test_two_process_ping_pong(void **state)
+{
+    (void)state;
+    pid_t pid = fork();
+    assert_true(pid >= 0);
+    if (pid == 0) {
+        _exit(echo_child());
+    }
+    hal_can_bus_t b;
+    assert_int_equal(hal_can_open(bus_name, &b), HAL_OK);
+    assert_int_equal(hal_can_start(b), HAL_OK);
+    assert_true(await_id(b, ID_READY, 5000u * MS, NULL));
+    uint32_t sent = 0u, got = 0u;
+    uint64_t t_end = hal_time_mono_ns() + 20000u * MS;
+    while (got < N_PING && hal_time_mono_ns() < t_end) {
+        while (sent < N_PING && sent - got < WINDOW) {
+            hal_can_frame_t p = frame(ID_PING, sent);
+            assert_int_equal(hal_can_send(b, &p), HAL_OK);
+            sent++;
+        }
+        if (hal_can_wait(b, 100u * MS) != HAL_OK) {
+            continue;
+        }
+        hal_can_frame_t f;
+        while (hal_can_recv(b, &f) == HAL_OK) {
+            if (f.id == ID_READY) {
+                continue;
+            }
+            assert_int_equal(f.id, ID_PONG);
+            assert_int_equal(get_u32(f.data), got); /* nothing lost, in order */
+            got++;
+        }
+    }
+    assert_int_equal(got, N_PING);
+    hal_can_frame_t stop = frame(ID_STOP, 0u);
+    assert_int_equal(hal_can_send(b, &stop), HAL_OK);
+    assert_int_equal(wait_child(pid, 5000u * MS), 0);
+    hal_can_counters_t c;
+    assert_int_equal(hal_can_get_state(b, NULL, &c), HAL_OK);
+    assert_int_equal(c.tx_peer_drops, 0u);
+    assert_int_equal(c.rx_overflow, 0u);
+    assert_int_equal(c.tx_frames, N_PING + 1u);
+    /* The peer is gone: sending still works, nothing blocks, no SIGPIPE. */
+    assert_int_equal(hal_can_send(b, &stop), HAL_OK);
+    assert_int_equal(hal_can_send(b, &stop), HAL_OK);
+}
+
+/* A raw member at SLOT: a listening socket bound to the slot's address. */
+static int raw_listen(uint32_t slot)
+{
+    struct sockaddr_un a;
+    socklen_t alen;
+    assert_int_equal(hal_can_uxbus_address(bus_name, slot, &a, &alen), HAL_OK);
+    int fd = socket(AF_UNIX, SOCK_SEQPACKET, 0);
+    assert_true(fd >= 0);
+    assert_int_equal(bind(fd, (struct sockaddr *)&a, alen), 0);
+    assert_int_equal(listen(fd, 4), 0);
+    return fd;
+}
+
+static int raw_connect(uint32_t slot)
+{
+    struct sockaddr_un a;
+    socklen_t alen;
+    assert_int_equal(hal_can_uxbus_address(bus_name, slot, &a, &alen), HAL_OK);
+    int fd = socket(AF_UNIX, SOCK_SEQPACKET, 0);
+    assert_true(fd >= 0);
+    assert_int_equal(connect(fd, (struct sockaddr *)&a, alen), 0);
+    return fd;
+}
+
+static void test_wire_format(void **state)
+{
+    (void)state;
+    int lfd = raw_listen(0u); /* the HAL member will take slot 1 */
+    hal_can_bus_t b;
+    assert_int_equal(hal_can_open(bus_name, &b), HAL_OK);
+    assert_int_equal(hal_can_start(b), HAL_OK);
+    int cfd = accept(lfd, NULL, NULL);
+    assert_true(cfd >= 0);
+    uint8_t buf[64];
+    /* First record: the 8-byte hello naming slot 1, type JOIN. */
+    assert_int_equal(recv(cfd, buf, sizeof(buf), 0), 8);
+    const uint8_t hello[8] = {'P', 'X', 'U', 'B', HAL_UXBUS_VERSION, HAL_UXBUS_HELLO_JOIN, 1u, 0u};
+    assert_memory_equal(buf, hello, 8u);
+    /* Then one struct can_frame per record, byte for byte. */
+    hal_can_frame_t f;
+    memset(&f, 0, sizeof(f));
+    f.id = 0x123u;
+    f.dlc = 3u;
+    f.data[0] = 0xDEu;
+    f.data[1] = 0xADu;
+    f.data[2] = 0xBEu;
+    f.data[3] = 0xEFu; /* past dlc: must not travel */
+    assert_int_equal(hal_can_send(b, &f), HAL_OK);
+    const uint8_t want_std[16] = {0x23, 0x01, 0, 0, 3, 0, 0, 0, 0xDE, 0xAD, 0xBE, 0, 0, 0, 0, 0};
+    assert_int_equal(recv(cfd, buf, sizeof(buf), 0), 16);
+    assert_memory_equal(buf, want_std, 16u);
+    f.id = 0x1ABCDEF0u;
+    f.flags = HAL_CAN_FLAG_EXT | HAL_CAN_FLAG_RTR;
+    f.dlc = 8u;
+    assert_int_equal(hal_can_send(b, &f), HAL_OK);
+    /* can_id = 0x1ABCDEF0 | CAN_EFF_FLAG | CAN_RTR_FLAG = 0xDABCDEF0, little endian */
+    const uint8_t want_ext[16] = {0xF0, 0xDE, 0xBC, 0xDA, 8, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0};
+    assert_int_equal(recv(cfd, buf, sizeof(buf), 0), 16);
+    assert_memory_equal(buf, want_ext, 16u);
+
+    /* Inbound: a raw sender's error frame arrives intact, garbage is counted. */
+    int sfd = raw_connect(1u);
+    struct can_frame ef;
+    memset(&ef, 0, sizeof(ef));
+    ef.can_id = CAN_ERR_FLAG | CAN_ERR_CRTL | CAN_ERR_PROT;
+    ef.len = CAN_ERR_DLC;
+    const uint8_t edata[8] = {0, CAN_ERR_CRTL_TX_PASSIVE, CAN_ERR_PROT_BIT, 0, 0, 0, 128, 3};
+    memcpy(ef.data, edata, 8u);
+    const uint8_t junk[5] = {1, 2, 3, 4, 5};
+    struct can_frame bad;
+    memset(&bad, 0, sizeof(bad));
+    bad.len = 12u; /* not classic CAN */
+    assert_int_equal(send(sfd, junk, sizeof(junk), 0), (ssize_t)sizeof(junk));
+    assert_int_equal(send(sfd, &bad, sizeof(bad), 0), (ssize_t)sizeof(bad));
+    assert_int_equal(send(sfd, &ef, sizeof(ef), 0), (ssize_t)sizeof(ef));
+    hal_can_frame_t r;
+    assert_int_equal(hal_can_wait(b, 1000u * MS), HAL_OK);
+    assert_int_equal(hal_can_recv(b, &r), HAL_OK);
+    assert_int_equal(r.flags, HAL_CAN_FLAG_ERR);
+    assert_int_equal(r.id, CAN_ERR_CRTL | CAN_ERR_PROT);
+    assert_int_equal(r.dlc, 8u);
+    assert_memory_equal(r.data, edata, 8u);
+    hal_can_state_t st;
+    hal_can_counters_t c;
+    assert_int_equal(hal_can_get_state(b, &st, &c), HAL_OK);
+    assert_int_equal(st, HAL_CAN_STATE_ERROR_PASSIVE);
+    assert_int_equal(c.rx_malformed, 2u);
+    assert_int_equal(c.error_frames, 1u);
+    /* The HAL member ends: the raw peer sees end of stream. */
+    assert_int_equal(hal_can_close(b), HAL_OK);
+    assert_int_equal(recv(cfd, buf, sizeof(buf), 0), 0);
+    (void)close(sfd);
+    (void)close(cfd);
+    (void)close(lfd);
+}
+
+/* Child: join, say hello with VALUE, wait for an answer, optionally exit
+ * without closing (the kernel cleans up, as when a process crashes). */
+static int hello_child(uint32_t value)
+{
+    hal_can_bus_t b;
+    if (hal_can_open(bus_name, &b) != HAL_OK || hal_can_start(b) != HAL_OK) {
+        return 20;
+    }
+    uint64_t t_end = hal_time_mono_ns() + 5000u * MS;
+    while (hal_time_mono_ns() < t_end) {
+        hal_can_frame_t f = frame(ID_READY, value);
+        if (hal_can_send(b, &f) != HAL_OK) {
+            return 21;
+        }
+        if (await_id(b, ID_PONG, 20u * MS, &f) && get_u32(f.data) == value) {
+            return 0; /* no close: die with the sockets open */
+        }
+    }
+    return 22;
+}
+
+static void exchange_with_child(hal_can_bus_t b, uint32_t value)
+{
+    pid_t pid = fork();
+    assert_true(pid >= 0);
+    if (pid == 0) {
+        _exit(hello_child(value));
+    }
+    hal_can_frame_t f;
+    uint64_t t_end = hal_time_mono_ns() + 5000u * MS;
+    int ok = 0;
+    while (!ok && hal_time_mono_ns() < t_end) {
+        ok = await_id(b, ID_READY, 50u * MS, &f) && get_u32(f.data) == value;
+    }
+    assert_true(ok);
+    /* Answer until the child has gone. */
+    int status = -1;
+    for (int i = 0; i < 500; i++) {
+        hal_can_frame_t p = frame(ID_PONG, value);
+        assert_int_equal(hal_can_send(b, &p), HAL_OK);
+        if (waitpid(pid, &status, WNOHANG) == pid) {
+            break;
+        }
+        nap_ns(10u * MS);
+    }
+    assert_true(WIFEXITED(status));
+    assert_int_equal(WEXITSTATUS(status), 0);
+}
+
+static void test_peer_dies_and_slot_is_reused(void **state)
+{
+    (void)state;
+    hal_can_bus_t b;
+    assert_int_equal(hal_can_open(bus_name, &b), HAL_OK);
+    assert_int_equal(hal_can_start(b), HAL_OK);
+    exchange_with_child(b, 111u); /* takes slot 1, dies */
+    exchange_with_child(b, 222u); /* slot 1 again: the stale link is replaced */
+    exchange_with_child(b, 333u);
+    hal_can_frame_t f = frame(ID_PONG, 0u);
+    assert_int_equal(hal_can_send(b, &f), HAL_OK); /* nobody left: fine */
+}
+
+static void test_slots_full(void **state)
+{
+    (void)state;
+    int fds[HAL_UXBUS_MAX_SLOTS];
+    for (uint32_t s = 0u; s < HAL_UXBUS_MAX_SLOTS; s++) {
+        fds[s] = raw_listen(s);
+    }
+    hal_can_bus_t b;
+    assert_int_equal(hal_can_open(bus_name, &b), HAL_E_FULL);
+    (void)close(fds[5]); /* a member leaves: its slot is free again */
+    assert_int_equal(hal_can_open(bus_name, &b), HAL_OK);
+    assert_int_equal(hal_can_close(b), HAL_OK);
+    for (uint32_t s = 0u; s < HAL_UXBUS_MAX_SLOTS; s++) {
+        if (s != 5u) {
+            (void)close(fds[s]);
+        }
+    }
+}
+
+static void test_namespace_isolation(void **state)
+{
+    (void)state;
+    const char *old = getenv(HAL_UXBUS_NAMESPACE_ENV);
+    char saved[64];
+    (void)snprintf(saved, sizeof(saved), "%s", (old != NULL) ? old : "");
+    hal_can_bus_t a, b, c;
+    char ns[80];
+    (void)snprintf(ns, sizeof(ns), "%s-nsA", saved);
+    assert_int_equal(setenv(HAL_UXBUS_NAMESPACE_ENV, ns, 1), 0);
+    assert_int_equal(hal_can_open(bus_name, &a), HAL_OK);
+    assert_int_equal(hal_can_open(bus_name, &b), HAL_OK);
+    (void)snprintf(ns, sizeof(ns), "%s-nsB", saved);
+    assert_int_equal(setenv(HAL_UXBUS_NAMESPACE_ENV, ns, 1), 0);
+    assert_int_equal(hal_can_open(bus_name, &c), HAL_OK);
+    assert_int_equal(hal_can_start(a), HAL_OK);
+    assert_int_equal(hal_can_start(b), HAL_OK);
+    assert_int_equal(hal_can_start(c), HAL_OK);
+    assert_int_equal(hal_can_poll(a, NULL), HAL_OK);
+    hal_can_frame_t f = frame(0x77u, 7u);
+    assert_int_equal(hal_can_send(a, &f), HAL_OK);
+    assert_int_equal(hal_can_wait(b, 1000u * MS), HAL_OK);
+    assert_int_equal(hal_can_wait(c, 50u * MS), HAL_E_TIMEOUT);
+    /* Too long a namespace is refused with a message. */
+    char longns[120];
+    memset(longns, 'n', sizeof(longns) - 1u);
+    longns[sizeof(longns) - 1u] = '\0';
+    assert_int_equal(setenv(HAL_UXBUS_NAMESPACE_ENV, longns, 1), 0);
+    hal_can_bus_t d;
+    assert_int_equal(hal_can_open(bus_name, &d), HAL_E_INVAL);
+    assert_int_equal(setenv(HAL_UXBUS_NAMESPACE_ENV, saved, 1), 0);
+}
+
+int main(void)
+{
+    char ns[32];
+    (void)snprintf(ns, sizeof(ns), "uxtest-%u", (unsigned)getpid());
+    (void)setenv(HAL_UXBUS_NAMESPACE_ENV, ns, 1);
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test_setup_teardown(test_two_process_ping_pong, setup_name, close_all),
+        cmocka_unit_test_setup_teardown(test_wire_format, setup_name, close_all),
+        cmocka_unit_test_setup_teardown(test_peer_dies_and_slot_is_reused, setup_name, close_all),
+        cmocka_unit_test_setup_teardown(test_slots_full, setup_name, close_all),
+        cmocka_unit_test_setup_teardown(test_namespace_isolation, setup_name, close_all),
+    };
+    return cmocka_run_group_tests_name("hal_uxbus", tests, NULL, NULL);
+}
