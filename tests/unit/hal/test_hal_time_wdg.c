@@ -1,1 +1,172 @@
-int main(void){return 0;}
+/* HAL time (monotonic clock, absolute sleep) and watchdog (a child that stops
+ * kicking is ended with status 3; a kicked child is not). */
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <cmocka.h>
+
+#include <signal.h>
+#include <sys/wait.h>
+#include <time.h>
+#include <unistd.h>
+
+#include "hal_time.h"
+#include "hal_wdg.h"
+
+#define MS 1000000ull
+
+static void nap_ns(uint64_t dt_ns)
+{
+    assert_int_equal(hal_time_sleep_until_ns(hal_time_mono_ns() + dt_ns), HAL_OK);
+}
+
+static void test_mono_never_goes_back(void **state)
+{
+    (void)state;
+    uint64_t last = hal_time_mono_ns();
+    for (int i = 0; i < 100000; i++) {
+        uint64_t t = hal_time_mono_ns();
+        assert_true(t >= last);
+        last = t;
+    }
+    /* It advances with the wall clock. */
+    uint64_t m0 = hal_time_mono_ns();
+    uint64_t r0 = hal_time_real_ns();
+    nap_ns(50u * MS);
+    uint64_t dm = hal_time_mono_ns() - m0;
+    uint64_t dr = hal_time_real_ns() - r0;
+    assert_true(dm >= 50u * MS);
+    assert_true(dm < 50u * MS + 500u * MS);
+    assert_true(dr + 20u * MS > dm && dr < dm + 20u * MS);
+}
+
+static void test_real_clock_is_epoch(void **state)
+{
+    (void)state;
+    uint64_t r = hal_time_real_ns();
+    uint64_t t = (uint64_t)time(NULL) * HAL_NS_PER_S;
+    assert_true(r + 2u * HAL_NS_PER_S > t && r < t + 2u * HAL_NS_PER_S);
+}
+
+static void test_sleep_until_absolute(void **state)
+{
+    (void)state;
+    /* 40 periods of 1/140 s from t0 + k * 1e9 / 140: every wake is at or after
+     * its deadline, and the schedule does not drift. */
+    const uint64_t t0 = hal_time_mono_ns() + 2u * MS;
+    uint64_t worst_late = 0u;
+    uint64_t sum_late = 0u;
+    for (uint64_t k = 1u; k <= 40u; k++) {
+        uint64_t target = t0 + k * HAL_NS_PER_S / 140u;
+        assert_int_equal(hal_time_sleep_until_ns(target), HAL_OK);
+        uint64_t now = hal_time_mono_ns();
+        assert_true(now >= target);
+        uint64_t late = now - target;
+        sum_late += late;
+        worst_late = (late > worst_late) ? late : worst_late;
+    }
+    assert_true(worst_late < 150u * MS);    /* shared VM: stalls of ~100 ms happen */
+    assert_true(sum_late / 40u < 20u * MS); /* typical lateness is far below a frame */
+    /* A deadline in the past returns at once. */
+    uint64_t t = hal_time_mono_ns();
+    assert_int_equal(hal_time_sleep_until_ns(t - 10u * MS), HAL_OK);
+    assert_int_equal(hal_time_sleep_until_ns(0u), HAL_OK);
+    assert_true(hal_time_mono_ns() - t < 20u * MS);
+}
+
+static void test_wdg_args(void **state)
+{
+    (void)state;
+    assert_int_equal(hal_wdg_start(0u), HAL_E_INVAL);
+    assert_int_equal(hal_wdg_start(3600001u), HAL_E_INVAL);
+    assert_int_equal(hal_wdg_stop(), HAL_E_STATE);
+    hal_wdg_kick(); /* not started: no effect */
+    assert_int_equal(hal_wdg_start(5000u), HAL_OK);
+    assert_int_equal(hal_wdg_start(5000u), HAL_E_STATE);
+    hal_wdg_kick();
+    assert_int_equal(hal_wdg_stop(), HAL_OK);
+    assert_int_equal(hal_wdg_stop(), HAL_E_STATE);
+    /* Restartable after stop. */
+    assert_int_equal(hal_wdg_start(5000u), HAL_OK);
+    assert_int_equal(hal_wdg_stop(), HAL_OK);
+}
+
+/* Fork a child that starts a 100 ms watchdog and kicks it every KICK_MS for
+ * RUN_MS (KICK_MS 0: never), then stops it and exits 0.  Returns its exit
+ * status (100+signal when killed), its lifetime and its stderr. */
+static int run_child(uint32_t kick_ms, uint32_t run_ms, uint64_t *life_ns, char *err, size_t n)
+{
+    int pfd[2];
+    assert_int_equal(pipe(pfd), 0);
+    uint64_t t0 = hal_time_mono_ns();
+    pid_t pid = fork();
+    assert_true(pid >= 0);
+    if (pid == 0) {
+        (void)dup2(pfd[1], STDERR_FILENO);
+        (void)close(pfd[0]);
+        if (hal_wdg_start(100u) != HAL_OK) {
+            _exit(10);
+        }
+        uint64_t t_end = hal_time_mono_ns() + (uint64_t)run_ms * MS;
+        uint64_t next = hal_time_mono_ns();
+        while (hal_time_mono_ns() < t_end) {
+            next += (uint64_t)((kick_ms != 0u) ? kick_ms : 10u) * MS;
+            if (hal_time_sleep_until_ns(next) != HAL_OK) {
+                _exit(11);
+            }
+            if (kick_ms != 0u) {
+                hal_wdg_kick();
+            }
+        }
+        _exit((hal_wdg_stop() == HAL_OK) ? 0 : 12);
+    }
+    (void)close(pfd[1]);
+    int status = 0;
+    assert_int_equal(waitpid(pid, &status, 0), pid);
+    *life_ns = hal_time_mono_ns() - t0;
+    ssize_t got = read(pfd[0], err, n - 1u);
+    err[(got > 0) ? (size_t)got : 0u] = '\0';
+    (void)close(pfd[0]);
+    return WIFEXITED(status) ? WEXITSTATUS(status) : 100 + WTERMSIG(status);
+}
+
+static void test_wdg_expires_without_kick(void **state)
+{
+    (void)state;
+    uint64_t life;
+    char err[256];
+    int rc = run_child(0u, 3000u, &life, err, sizeof(err));
+    assert_int_equal(rc, 3);
+    assert_true(life >= 100u * MS);
+    assert_true(life < 1000u * MS); /* well before the child's own 3 s end */
+    assert_non_null(strstr(err, "watchdog expired"));
+}
+
+static void test_wdg_kicked_survives(void **state)
+{
+    (void)state;
+    uint64_t life;
+    char err[256];
+    int rc = run_child(20u, 600u, &life, err, sizeof(err));
+    assert_int_equal(rc, 0);
+    assert_true(life >= 600u * MS);
+    assert_null(strstr(err, "watchdog"));
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_mono_never_goes_back),
+        cmocka_unit_test(test_real_clock_is_epoch),
+        cmocka_unit_test(test_sleep_until_absolute),
+        cmocka_unit_test(test_wdg_args),
+        cmocka_unit_test(test_wdg_expires_without_kick),
+        cmocka_unit_test(test_wdg_kicked_survives),
+    };
+    return cmocka_run_group_tests_name("hal_time_wdg", tests, NULL, NULL);
+}
