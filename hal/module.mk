@@ -13,3 +13,18 @@ $(eval $(call static_lib,hal_uxbus,$(HAL_COMMON_SRCS) $(HAL_POSIX_SRCS) hal/uxbu
 HAL_LIB := hal_$(BOARD_HAL_CAN)
 # Include path for the backend test hooks (hal_can_loopback.h, hal_can_uxbus.h).
 HAL_TEST_CFLAGS := -Ihal/loopback -Ihal/uxbus -Ihal/socketcan
+
+# hal_selftest: a small CAN tool linked like the DECU image (-static on the
+# x86 boards; not with the sanitizers, which cannot link statically).
+HAL_STATIC_LDFLAGS := $(if $(filter 1,$(SAN)),,$(filter -static,$(BOARD_FW_LDFLAGS)))
+$(eval $(call program,hal_selftest,hal/tools/hal_selftest.c,$(HAL_LIB),,$(HAL_STATIC_LDFLAGS)))
+$(call objs,hal/tools/hal_selftest.c): EXTRA_CFLAGS := $(HAL_CFLAGS)
+
+# hal_bench: one source, one program per backend it measures.
+HAL_BENCH_BACKENDS := uxbus loopback
+$(foreach b,$(HAL_BENCH_BACKENDS),$(eval $(call program,hal_bench_$(b),hal/tools/bench_$(b).c,hal_$(b))))
+$(foreach b,$(HAL_BENCH_BACKENDS),$(O)/obj/hal/tools/bench_$(b).o): $(O)/obj/hal/tools/bench_%.o: hal/tools/hal_bench.c | $(GEN_HEADERS)
+	@mkdir -p $(@D)
+	@echo "  CC      $< ($*)"
+	$(Q)$(CC) $(CFLAGS_COMMON) $(CFLAGS_FW) $(HAL_CFLAGS) -DHAL_BENCH_$(shell echo $* | tr a-z A-Z) -c -o $@ $<
+BENCHES += $(O)/bin/hal_bench_uxbus $(O)/bin/hal_bench_loopback
