@@ -104,7 +104,6 @@ void pssm_e2e_rx_tick(pssm_e2e_rx_t *rx)
             (st->stale == 0u)) {
             st->stale = 1u;
             st->valid = 0u;
-            st->have_counter = 0u;
             st->stale_events++;
             st->status = (uint8_t)PSSM_E2E_ERR_STALE;
         }
@@ -162,6 +161,10 @@ static pssm_e2e_status_t check_counter(pssm_e2e_rx_msg_t *st, uint8_t counter)
         return reject(st, PSSM_E2E_ERR_REPEATED);
     }
     st->last_counter = counter;
+    if (st->stale != 0u) {
+        /* After an outage frames were lost anyway: a new counter restarts. */
+        return accept(st, PSSM_E2E_INITIAL);
+    }
     if (delta == 1u) {
         return accept(st, PSSM_E2E_OK);
     }

@@ -15,7 +15,9 @@
  * pssm_e2e_rx_valid() is true.  Classes: CRC error, repeated counter, skipped
  * counter (frames lost), bad counter (15), wrong length, unknown id, stale
  * (no valid frame for rx_timeout_frames minor frames).  A repeated or skipped
- * frame is not used; the next in-sequence frame is valid again.
+ * frame is not used; the next in-sequence frame is valid again.  After a
+ * timeout the first frame with a counter different from the last accepted
+ * one is accepted (INITIAL); a sender stuck on one frame stays invalid.
  *
  * Static memory only: the caller owns every state (static in the firmware).
  */

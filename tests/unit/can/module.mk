@@ -12,3 +12,18 @@ GEN_HEADERS += $(O)/gen/test/pssm_can_testtab.h
 $(eval $(call unit_test,test_can_codec,tests/unit/can/test_can_codec.c,pssm_can_testtab_rig pssm_can_rig,-lm))
 $(eval $(call unit_test,test_can_codec_fw,tests/unit/can/test_can_codec_fw.c,pssm_can_testtab_fw pssm_can_fw,-lm))
 $(call objs,tests/unit/can/test_can_codec.c tests/unit/can/test_can_codec_fw.c): EXTRA_CFLAGS := $(CAN_TEST_CFLAGS)
+$(eval $(call unit_test,test_can_e2e,tests/unit/can/test_can_e2e.c,pssm_can_rig))
+
+# Golden fixture DBC (Motorola, signed, scaled), generated beside the product code.
+CAN_FIX_DIR   := $(O)/gen/fixture
+CAN_FIX_STAMP := $(CAN_FIX_DIR)/.stamp
+$(CAN_FIX_STAMP): tests/unit/can/fixtures/golden.dbc can_dbc/dbcgen.py
+	@mkdir -p $(@D)
+	$(Q)$(CAN_DBC_GEN) gen --out $(CAN_FIX_DIR) tests/unit/can/fixtures/golden.dbc
+	$(Q)touch $@
+$(CAN_FIX_DIR)/pssm_can_golden.h $(CAN_FIX_DIR)/rig/pssm_can_golden.c: $(CAN_FIX_STAMP)
+	@:
+GEN_HEADERS += $(CAN_FIX_DIR)/pssm_can_golden.h
+$(eval $(call static_lib,pssm_can_golden,$(CAN_FIX_DIR)/rig/pssm_can_golden.c,-I$(CAN_FIX_DIR)))
+$(eval $(call unit_test,test_can_golden,tests/unit/can/test_can_golden.c,pssm_can_golden pssm_can_rig))
+$(call objs,tests/unit/can/test_can_golden.c): EXTRA_CFLAGS := -I$(CAN_FIX_DIR)
