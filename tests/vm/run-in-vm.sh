@@ -24,8 +24,8 @@
 # The guest chroots into the host's root, shared read-only over 9p, so host
 # binaries run unchanged, in the caller's working directory, with the
 # caller's exported environment plus PSSM_VM=1 and PSSM_VM_OUT.  /tmp, /run and
-# /dev/shm are guest tmpfs (the caller's working directory stays visible even
-# when it is under /tmp).  COMMAND's stdin is /dev/null; its stdout and stderr
+# /dev/shm are guest tmpfs (a working directory below /tmp stays visible, read
+# only; /tmp itself as working directory shows the empty guest tmpfs).  COMMAND's stdin is /dev/null; its stdout and stderr
 # are streamed to ours (separately).  Exit status: COMMAND's; 124 on timeout;
 # 125 when the VM or the harness failed (the console tail is printed).
 #
@@ -186,7 +186,9 @@ qemu=${PSSM_VM_QEMU:-qemu-system-x86_64}
 command -v "$qemu" >/dev/null 2>&1 || pssm_vm_die "$qemu not found (apt-get install qemu-system-x86)"
 busybox=""
 for b in /bin/busybox /usr/bin/busybox; do
-    if [ -x "$b" ] && "$b" --list 2>/dev/null | grep -qx cpio && ! ldd "$b" >/dev/null 2>&1; then
+    # (grep without -q: with pipefail, an early exit of grep fails the pipe)
+    if [ -x "$b" ] && "$b" --list 2>/dev/null | grep -x cpio >/dev/null &&
+        ! { command -v ldd >/dev/null && ldd "$b" >/dev/null 2>&1; }; then
         busybox=$b
         break
     fi
@@ -312,7 +314,7 @@ mount -t tmpfs tmpfs $R/dev/shm
 mount -o bind $R/tmp /hosttmp || die "bind /tmp"
 mount -t tmpfs -o mode=1777 tmpfs $R/tmp || die "tmpfs /tmp"
 mount -t tmpfs -o mode=755 tmpfs $R/run || die "tmpfs /run"
-case "$PSSM_CWD/" in
+case "$PSSM_CWD" in
 /tmp/*)
     mkdir -p "$R$PSSM_CWD"
     mount -o bind "/hosttmp${PSSM_CWD#/tmp}" "$R$PSSM_CWD" || die "bind $PSSM_CWD"
