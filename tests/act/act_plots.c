@@ -17,9 +17,9 @@ static int write_fig3(const char *dir)
     }
     fprintf(f, "t_s,dem_mm,x70_mm,x140_mm,wf70_kgps,wf140_kgps,i70_ma,i140_ma\n");
     for (int k = 0; k < tr140.n; k++) {
-        fprintf(f, "%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.4f,%.4f\n", tr140.t_s[k],
-                tr140.dem_m[k] * 1e3, tr70.x_m[k] * 1e3, tr140.x_m[k] * 1e3, tr70.wf_kgps[k],
-                tr140.wf_kgps[k], tr70.i_ma[k], tr140.i_ma[k]);
+        fprintf(f, "%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.4f,%.4f\n", tr140.t_s[k], tr140.dem_m[k] * 1e3,
+                tr70.x_m[k] * 1e3, tr140.x_m[k] * 1e3, tr70.wf_kgps[k], tr140.wf_kgps[k],
+                tr70.i_ma[k], tr140.i_ma[k]);
     }
     return fclose(f);
 }
@@ -36,8 +36,7 @@ static int write_fig4(const char *dir)
     fprintf(f, "t_s,dem_mm,x_mm,err_mm,wf_kgps,i_ma\n");
     for (int k = 0; k < tr4.n; k++) {
         fprintf(f, "%.6f,%.6f,%.6f,%.6f,%.6f,%.4f\n", tr4.t_s[k], tr4.dem_m[k] * 1e3,
-                tr4.x_m[k] * 1e3, (tr4.x_m[k] - tr4.dem_m[k]) * 1e3, tr4.wf_kgps[k],
-                tr4.i_ma[k]);
+                tr4.x_m[k] * 1e3, (tr4.x_m[k] - tr4.dem_m[k]) * 1e3, tr4.wf_kgps[k], tr4.i_ma[k]);
     }
     return fclose(f);
 }

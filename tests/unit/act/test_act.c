@@ -164,8 +164,11 @@ static void test_nacu_aero_load_and_jam(void **st)
     const double a_eq = p.ram.area_m2 * p.n_rams, q_eq = p.ram.q_rated_m3ps * p.n_rams;
     const double v_half = 0.5 * q_eq / a_eq; /* 5 mA = half opening, unloaded */
     const double pl = (0.3e6 - 0.1e6) * p.a_load_m2 / a_eq;
-    mdl_nacu_in_t in = {.i_ma = 5.0, .p_supply_pa = 7.1e6, .p_return_pa = 0.1e6,
-                        .p_jp_pa = 0.3e6, .p_amb_pa = 0.1e6};
+    mdl_nacu_in_t in = {.i_ma = 5.0,
+                        .p_supply_pa = 7.1e6,
+                        .p_return_pa = 0.1e6,
+                        .p_jp_pa = 0.3e6,
+                        .p_amb_pa = 0.1e6};
     for (int k = 0; k < 5; k++) {
         mdl_nacu_step(&s, &p, &in, &o, DT);
     }
@@ -221,15 +224,16 @@ static void test_mfmu_pump_limit_low_n2(void **st)
     mdl_mfmu_out_t o;
     mdl_mfmu_params_default(&p);
     assert_int_equal(mdl_mfmu_init(&s, &p, p.mmv.stroke_m), MDL_ACT_OK);
-    mdl_mfmu_in_t in = {.i_mmv_ma = 0.0, .hpsov_open = 1, .n2_rpm = 1000.0, .p_lp_pa = 0.2e6,
-                        .p_comb_pa = 0.11e6};
+    mdl_mfmu_in_t in = {
+        .i_mmv_ma = 0.0, .hpsov_open = 1, .n2_rpm = 1000.0, .p_lp_pa = 0.2e6, .p_comb_pa = 0.11e6};
     mfmu_run(&s, &p, &in, &o, 140);
     double w_table = mdl_mfmu_table_wf(&p, p.mmv.stroke_m, p.dp_set_pa);
     assert_true(o.pump_limited);
     assert_true(o.wf_engine_kgps < 0.2 * w_table);
     assert_float_equal(o.wf_engine_kgps, o.wf_avail_kgps, 1e-3 * o.wf_avail_kgps);
     /* pump capacity ~ N2: eta_v D n - slip */
-    double w_geom = p.rho_kgpm3 * p.pump_vol_eff * p.pump_disp_m3prev * p.pump_gear_ratio * 1000.0 / 60.0;
+    double w_geom =
+        p.rho_kgpm3 * p.pump_vol_eff * p.pump_disp_m3prev * p.pump_gear_ratio * 1000.0 / 60.0;
     assert_true(o.wf_avail_kgps < w_geom && o.wf_avail_kgps > 0.5 * w_geom);
     assert_true(o.dp_meter_pa < p.dp_set_pa);
     double w_lo = o.wf_engine_kgps;
@@ -246,8 +250,8 @@ static void test_mfmu_pump_limit_low_n2(void **st)
     assert_float_equal(o.wf_sched_kgps, w_table, 1e-9);
     /* pump power = eta_v Q_geom (p_hp - p_lp) / eta, tens of kW at full speed */
     double q_geom = p.pump_disp_m3prev * p.pump_gear_ratio * 16000.0 / 60.0;
-    assert_float_equal(o.pump_power_w,
-                       p.pump_vol_eff * q_geom * (o.p_hp_pa - 0.2e6) / p.pump_eff, 1e-6);
+    assert_float_equal(o.pump_power_w, p.pump_vol_eff * q_geom * (o.p_hp_pa - 0.2e6) / p.pump_eff,
+                       1e-6);
     assert_true(o.pump_power_w > 10e3 && o.pump_power_w < 80e3);
     assert_float_equal(o.p_hp_pa, 2.4e6 + p.k_nozzle_papkgps2 * w_table * w_table + p.dp_set_pa,
                        1.0);
@@ -269,8 +273,8 @@ static void test_mfmu_valves_and_stops(void **st)
     mdl_mfmu_out_t o;
     mdl_mfmu_params_default(&p);
     assert_int_equal(mdl_mfmu_init(&s, &p, 0.010), MDL_ACT_OK);
-    mdl_mfmu_in_t in = {.i_mmv_ma = 0.0, .hpsov_open = 1, .n2_rpm = 15000.0,
-                        .p_lp_pa = 0.2e6, .p_comb_pa = 2.0e6};
+    mdl_mfmu_in_t in = {
+        .i_mmv_ma = 0.0, .hpsov_open = 1, .n2_rpm = 15000.0, .p_lp_pa = 0.2e6, .p_comb_pa = 2.0e6};
     mfmu_run(&s, &p, &in, &o, 280); /* HPSOV fully open, regulator settled */
     double w0 = o.wf_engine_kgps;
     assert_float_equal(w0, mdl_mfmu_table_wf(&p, 0.010, p.dp_set_pa), 1e-6);
@@ -301,8 +305,8 @@ static void test_mfmu_valves_and_stops(void **st)
     /* end stops and rate: full current drives the valve at q/A to the stop */
     in.i_mmv_ma = 10.0;
     mfmu_run(&s, &p, &in, &o, 2);
-    double v_full = p.mmv.q_rated_m3ps * sqrt((o.p_hp_pa - in.p_lp_pa) / p.mmv.dp_rated_pa) /
-                    p.mmv.area_m2;
+    double v_full =
+        p.mmv.q_rated_m3ps * sqrt((o.p_hp_pa - in.p_lp_pa) / p.mmv.dp_rated_pa) / p.mmv.area_m2;
     assert_float_equal(o.v_mmv_mps, v_full, 2e-3 * v_full);
     mfmu_run(&s, &p, &in, &o, 140);
     assert_true(o.x_mmv_m == p.mmv.stroke_m && o.v_mmv_mps == 0.0);
@@ -318,8 +322,13 @@ static void test_abfcu_pump_and_shutoff(void **st)
     mdl_abfcu_params_default(&p);
     assert_int_equal(mdl_abfcu_init(&s, &p), MDL_ACT_OK);
     s.valve[0].x_m = s.valve[1].x_m = 0.025;
-    mdl_abfcu_in_t in = {.i_ma = {0.0, 0.0}, .pump_on = 0, .sov_open = 1, .n2_rpm = 16500.0,
-                         .p_supply_pa = 7.1e6, .p_return_pa = 0.1e6, .p_jp_pa = 0.35e6};
+    mdl_abfcu_in_t in = {.i_ma = {0.0, 0.0},
+                         .pump_on = 0,
+                         .sov_open = 1,
+                         .n2_rpm = 16500.0,
+                         .p_supply_pa = 7.1e6,
+                         .p_return_pa = 0.1e6,
+                         .p_jp_pa = 0.35e6};
     for (int k = 0; k < 70; k++) {
         mdl_abfcu_step(&s, &p, &in, &o, DT);
     }
@@ -474,12 +483,12 @@ static void test_fig4_mmv_tracking(void **st)
         wmax = fmax(wmax, tr_a.wf_kgps[k]);
     }
     double rms = sqrt(ss / (tr_a.n - 1));
-    printf("fig4: max |error| %.3f mm, rms %.3f mm, hold %.2g mm, peak wf %.3f kg/s\n",
-           emax * 1e3, rms * 1e3, ehold * 1e3, wmax);
-    assert_true(emax < 0.4e-3);   /* 2 % of the 20 mm stroke */
+    printf("fig4: max |error| %.3f mm, rms %.3f mm, hold %.2g mm, peak wf %.3f kg/s\n", emax * 1e3,
+           rms * 1e3, ehold * 1e3, wmax);
+    assert_true(emax < 0.4e-3); /* 2 % of the 20 mm stroke */
     assert_true(rms < 0.1e-3);
-    assert_true(ehold < 1e-6);    /* no steady error on an integrating valve */
-    assert_float_equal(wmax, 1.32, 0.03); /* max dry burner flow, REFERENCE.md */
+    assert_true(ehold < 1e-6);                    /* no steady error on an integrating valve */
+    assert_float_equal(wmax, 1.32, 0.03);         /* max dry burner flow, REFERENCE.md */
     assert_true(tr_a.wf_kgps[tr_a.n - 1] < 0.15); /* back at idle flow */
 }
 
@@ -500,8 +509,12 @@ static void test_determinism_and_multiframe(void **st)
     memset(&o2, 0, sizeof o2);
     mdl_mfmu_init(&s1, &p, 0.005);
     mdl_mfmu_init(&s2, &p, 0.005);
-    mdl_mfmu_in_t in = {.i_mmv_ma = 4.0, .hpsov_open = 1, .start_open = 1, .n2_rpm = 3000.0,
-                        .p_lp_pa = 0.2e6, .p_comb_pa = 0.15e6};
+    mdl_mfmu_in_t in = {.i_mmv_ma = 4.0,
+                        .hpsov_open = 1,
+                        .start_open = 1,
+                        .n2_rpm = 3000.0,
+                        .p_lp_pa = 0.2e6,
+                        .p_comb_pa = 0.15e6};
     for (int k = 0; k < 50; k++) {
         mdl_mfmu_step(&s1, &p, &in, &o1, 2.0 * DT);
         mdl_mfmu_step(&s2, &p, &in, &o2, DT);
