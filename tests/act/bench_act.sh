@@ -28,7 +28,7 @@ fi
 cat <<MD
 ## Actuators and sensors (model/act, model/sens), one engine per 140 Hz frame
 
-MFMU + ABFCU (2 zones) + VACU + NACU ($(grep -m1 -o 'MDL_ACT_NSUB *[0-9]*' "$ROOT/model/act/mdl_act_common.h" | awk '{print $2}') sub-steps each) + 20 sensor lanes, \`tests/act/bench_act\`.
+MFMU + ABFCU (2 zones) + VACU + NACU ($(awk '/^#define MDL_ACT_NSUB/ {print $3}' "$ROOT/model/act/mdl_act_common.h") sub-steps each) + 20 sensor lanes, \`tests/act/bench_act\`.
 
 | measure | value |
 | --- | --- |
