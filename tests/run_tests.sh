@@ -49,8 +49,11 @@ run_cmocka() { # $1 label, $2 binary
     local p f
     p=$(sed -n 's/^\[  PASSED  \] \([0-9]*\) test.*/\1/p' "$log" | tail -1)
     f=$(sed -n 's/^\[  FAILED  \] \([0-9]*\) test.*/\1/p' "$log" | tail -1)
+    sk=$(sed -n 's/^\[  SKIPPED \] \([0-9]*\) test.*/\1/p' "$log" | tail -1)
     p=${p:-0}
     f=${f:-0}
+    sk=${sk:-0}
+    skipped=$((skipped + sk))
     if [ "$rc" -ne 0 ] && [ "$f" -eq 0 ]; then f=1; fi # crashed or sanitizer abort
     passed=$((passed + p))
     failed=$((failed + f))
@@ -59,7 +62,7 @@ run_cmocka() { # $1 label, $2 binary
         note "FAIL  $label ($p passed, $f failed; log $log)"
         tail -30 "$log"
     else
-        note "ok    $label ($p)"
+        note "ok    $label ($p${sk:+, $sk skipped})"
     fi
 }
 

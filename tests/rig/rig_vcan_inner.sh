@@ -1,0 +1,27 @@
+#!/usr/bin/env bash
+# Inside the VM (or natively with vcan): see test_rig_vcan.sh.
+set -u
+OUT=$PSSM_VM_OUT
+BIN=$PSSM_BUILD/x86_box/bin
+echo "${PSSM_VM:+vm}${PSSM_VM:-native}" >"$OUT/mode"
+PSSM_CAN_IFACE=vcan2 PSSM_CAN_IFACE2=vcan2 CMOCKA_MESSAGE_OUTPUT=stdout \
+    "$PSSM_BUILD/host/tests/test_hal_can_socketcan" >"$OUT/contract.log" 2>&1
+crc=$?
+candump -L vcan0 vcan1 >"$OUT/candump.log" &
+CD=$!
+sleep 0.3
+"$BIN/decu" --engine-bus vcan0 --engine 1 --sync-timeout 100 >"$OUT/decu1.txt" 2>&1 &
+D1=$!
+"$BIN/decu" --engine-bus vcan1 --engine 2 --sync-timeout 100 >"$OUT/decu2.txt" 2>&1 &
+D2=$!
+rc=0
+"$BIN/rig" --engine-bus vcan0 --engine-bus vcan1 --frames "$FRAMES" --ack-timeout 2000 \
+    --log "$OUT/rig.log" >"$OUT/rig.txt" 2>&1 || rc=$?
+kill -TERM $D1 $D2
+wait $D1 || rc=1
+wait $D2 || rc=1
+sleep 0.5
+kill -INT $CD
+wait $CD
+[ "$crc" -eq 0 ] || { echo "socketcan contract suite failed"; rc=1; }
+exit $rc
