@@ -2,6 +2,7 @@
 #
 #   make                  build the DECU image (+ rig) for BOARD (default x86_box)
 #   make BOARD=host       build for the host/test board (loopback CAN, manual clock)
+#   make setup            install the Debian packages (root), fetch the VM kernel
 #   make test             build everything needed and run every test (see tests/run_tests.sh)
 #   make run              the main job: rig + DECU, logs and plots under out/
 #   make bench            benchmarks, figures into docs/performance.md
@@ -112,7 +113,7 @@ $(O)/obj/%.o: %.c | $(GEN_HEADERS)
 	@echo "  CC      $<"
 	$(Q)$(CC) $(CFLAGS_COMMON) $(if $(call is_fw,$<),$(CFLAGS_FW)) $(EXTRA_CFLAGS) -c -o $@ $<
 
-.PHONY: all test unit-test run bench clean distclean help
+.PHONY: all test unit-test run bench clean distclean help setup
 all: $(ALL_TARGETS)
 
 unit-test: $(UNIT_TESTS)
@@ -123,6 +124,10 @@ test:
 
 run:
 	$(Q)sim_host/run_main_job.sh
+
+# Install the Debian packages the project needs (root or sudo).
+setup:
+	$(Q).ci/setup-deps
 
 bench:
 	$(Q)tests/bench/run_bench.sh

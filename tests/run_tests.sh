@@ -62,7 +62,7 @@ run_cmocka() { # $1 label, $2 binary
         note "FAIL  $label ($p passed, $f failed; log $log)"
         tail -30 "$log"
     else
-        note "ok    $label ($p${sk:+, $sk skipped})"
+        if [ "$sk" -ne 0 ]; then note "ok    $label ($p, $sk skipped)"; else note "ok    $label ($p)"; fi
     fi
 }
 
