@@ -54,6 +54,8 @@ typedef struct {
     uint64_t exec_us_max;     /* from SYNC_ACK */
     double rtt_sum_us;
     double rtt_max_us;
+    double last_mfmu_ma; /* last DECU_TM_CURRENTS value */
+    double last_rtt_us;
 } rig_engine_t;
 
 typedef struct {
@@ -64,6 +66,7 @@ typedef struct {
     uint64_t watchdog_ns;
     bool check_content;
     rig_canlog_t log;
+    FILE *trace; /* per-frame CSV trace, may be NULL */
     volatile sig_atomic_t stop;
 } rig_t;
 
@@ -178,8 +181,9 @@ static void handle_rx(rig_t *rig, rig_engine_t *e, const hal_can_frame_t *f, uin
             break;
         }
         e->tm_frames++;
+        e->last_mfmu_ma = pssm_can_decu_tm_currents_mfmu_ma_decode(m.mfmu_ma);
         if (rig->check_content) {
-            const double got = pssm_can_decu_tm_currents_mfmu_ma_decode(m.mfmu_ma);
+            const double got = e->last_mfmu_ma;
             const double want = expected_mfmu_ma(e, k);
             /* The DECU computes in float: allow one LSB of the signal. */
             if (fabs(got - want) > 0.0251) {
@@ -253,6 +257,7 @@ static int run_frame(rig_t *rig, uint64_t k)
         const uint64_t now = hal_time_mono_ns();
         if (e->ack_seen) {
             const double rtt_us = (double)(now - t_sync) / 1000.0;
+            e->last_rtt_us = rtt_us;
             e->rtt_sum_us += rtt_us;
             if (rtt_us > e->rtt_max_us) {
                 e->rtt_max_us = rtt_us;
@@ -262,6 +267,11 @@ static int run_frame(rig_t *rig, uint64_t k)
         if ((e->last_rx_ns != 0u) && (now > e->last_rx_ns) &&
             ((now - e->last_rx_ns) > e->silence_max_ns)) {
             e->silence_max_ns = now - e->last_rx_ns;
+        }
+        if (rig->trace != NULL) {
+            fprintf(rig->trace, "%llu,%.6f,%d,%.2f,%.3f,%.1f,%d\n", (unsigned long long)k,
+                    (double)k / 140.0, i + 1, e->n2_sent_rpm[k & 1u], e->last_mfmu_ma,
+                    e->ack_seen ? e->last_rtt_us : -1.0, e->ack_seen ? 1 : 0);
         }
     }
     return 0;
@@ -276,7 +286,8 @@ static void usage(FILE *fp)
             "  -e, --engine-bus IF    engine I/O bus of engine 1, then engine 2\n"
             "  -f, --frames N         minor frames to run (default 1400 = 10 s)\n"
             "  -L, --log FILE         candump-format log of every frame (default none)\n"
-            "  -o, --out DIR          output folder for reports (default .)\n"
+            "  -o, --out DIR          write the per-frame trace DIR/trace.csv (frame, time,\n"
+            "                         engine, N2 sent, MFMU current, round trip, answered)\n"
             "  -T, --ack-timeout MS   lockstep: an answer later than this is lost (default 200)\n"
             "  -W, --watchdog MS      report a DECU silent for longer than MS (default 100)\n"
             "  -s, --wait-decu MS     wait up to MS for each DECU's version frame first\n"
@@ -342,7 +353,7 @@ int main(int argc, char **argv)
     rig_t *rig = &g_rig;
     const char *ifs[RIG_MAX_ENGINES] = {NULL, NULL};
     const char *log_path = NULL;
-    const char *out_dir = ".";
+    const char *out_dir = NULL;
     uint64_t ack_ms = 200u;
     uint64_t wd_ms = 100u;
     uint64_t wait_ms = 5000u;
@@ -405,6 +416,16 @@ int main(int argc, char **argv)
         fprintf(stderr, "rig: cannot write log '%s': %s\n", log_path, strerror(errno));
         return 2;
     }
+    if (out_dir != NULL) {
+        char path[4096];
+        snprintf(path, sizeof path, "%s/trace.csv", out_dir);
+        rig->trace = fopen(path, "w");
+        if (rig->trace == NULL) {
+            fprintf(stderr, "rig: cannot write trace '%s': %s\n", path, strerror(errno));
+            return 2;
+        }
+        fprintf(rig->trace, "frame,t_s,engine,n2_sent_rpm,mfmu_ma,rtt_us,answered\n");
+    }
     for (int i = 0; i < rig->n_eng; i++) {
         rig_engine_t *e = &rig->eng[i];
         if (rig_bus_open(&e->bus, ifs[i], (log_path != NULL) ? &rig->log : NULL) != 0) {
@@ -466,7 +487,10 @@ int main(int argc, char **argv)
         }
         printf("rig: candump log %s (%llu frames)\n", log_path, (unsigned long long)rig->log.lines);
     }
-    (void)out_dir;
+    if ((rig->trace != NULL) && (fclose(rig->trace) != 0)) {
+        fprintf(stderr, "rig: writing the trace failed\n");
+        rc = 1;
+    }
     printf("rig: %s\n", (rc == 0) ? "PASS" : "FAIL");
     return rc;
 }

@@ -8,7 +8,7 @@
 # UNIX-socket bus (board x86_uxbus), which needs no kernel support.
 # Environment: FRAMES (minor frames, default 8400 = 60 s simulated),
 # PSSM_RUN_BOARD to force x86_box or x86_uxbus.
-set -eu
+set -euo pipefail
 cd "$(dirname "$0")/.."
 ROOT=$PWD
 FRAMES=${FRAMES:-8400}
@@ -42,8 +42,10 @@ rc=0
 kill -TERM $D1 $D2 2>/dev/null || true
 wait $D1 $D2 2>/dev/null || true
 trap - EXIT
+gnuplot -e "out='$OUT'" sim_host/plot_run.gp || rc=1
 {
     echo "run $RUN_ID board $BOARD frames $FRAMES rig-exit $rc"
     echo "candump log: $OUT/can.log ($(wc -l <"$OUT/can.log") frames)"
+    echo "trace: $OUT/trace.csv; plots: $OUT/speed_loop.png $OUT/round_trip.png"
 } | tee "$OUT/summary.txt"
 exit $rc
