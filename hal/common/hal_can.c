@@ -14,7 +14,8 @@
 #if (BOARD_CAN_MAX_BUSES < 1u) || (BOARD_CAN_MAX_BUSES > 255u)
 #error "BOARD_CAN_MAX_BUSES must be 1..255 (hal_can_bus_t is uint8_t)"
 #endif
-#if (BOARD_CAN_RX_QUEUE_LEN < 2u) || ((BOARD_CAN_RX_QUEUE_LEN & (BOARD_CAN_RX_QUEUE_LEN - 1u)) != 0u)
+#if (BOARD_CAN_RX_QUEUE_LEN < 2u) ||                                                               \
+    ((BOARD_CAN_RX_QUEUE_LEN & (BOARD_CAN_RX_QUEUE_LEN - 1u)) != 0u)
 #error "BOARD_CAN_RX_QUEUE_LEN must be a power of two >= 2"
 #endif
 #if (BOARD_CAN_MAX_FILTERS < 1u) || (BOARD_CAN_MAX_FILTERS > 512u)
@@ -91,8 +92,8 @@ static hal_can_bus_entry_t *hal_can_entry(hal_can_bus_t bus)
 
 static int hal_can_name_char_ok(char c)
 {
-    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
-           c == '_' || c == '.' || c == ':' || c == '-';
+    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' ||
+           c == '.' || c == ':' || c == '-';
 }
 
 /* Length of a valid name, or 0 when NAME is not one. */
@@ -157,8 +158,8 @@ hal_status_t hal_can_add_filter(hal_can_bus_t bus, const hal_can_filter_t *flt)
     if (e == NULL) {
         return HAL_E_NOBUS;
     }
-    if (flt == NULL || (flt->flags & ~HAL_CAN_FLAG_EXT) != 0u || !hal_can_id_ok(flt->id, flt->flags) ||
-        !hal_can_id_ok(flt->mask, flt->flags)) {
+    if (flt == NULL || (flt->flags & ~HAL_CAN_FLAG_EXT) != 0u ||
+        !hal_can_id_ok(flt->id, flt->flags) || !hal_can_id_ok(flt->mask, flt->flags)) {
         return HAL_E_INVAL;
     }
     if (e->started != 0u) {
@@ -201,8 +202,9 @@ hal_status_t hal_can_send(hal_can_bus_t bus, const hal_can_frame_t *frame)
     if (e == NULL) {
         return HAL_E_NOBUS;
     }
-    if (frame == NULL || frame->dlc > HAL_CAN_MAX_DLC || (frame->flags & ~HAL_CAN_FLAGS_VALID) != 0u ||
-        (frame->flags & HAL_CAN_FLAG_ERR) != 0u || !hal_can_id_ok(frame->id, frame->flags)) {
+    if (frame == NULL || frame->dlc > HAL_CAN_MAX_DLC ||
+        (frame->flags & ~HAL_CAN_FLAGS_VALID) != 0u || (frame->flags & HAL_CAN_FLAG_ERR) != 0u ||
+        !hal_can_id_ok(frame->id, frame->flags)) {
         return HAL_E_INVAL;
     }
     if (e->started == 0u) {

@@ -38,8 +38,7 @@ hal_status_t hal_can_impl_send(hal_can_bus_t bus, const hal_can_frame_t *frame,
  * set), HAL_E_AGAIN (nothing pending), HAL_E_IO.  Backend control traffic
  * (uxbus membership) is handled inside, in bounded loops.  Malformed input is
  * dropped and counted in *N_MALFORMED (incremented). */
-hal_status_t hal_can_impl_read_nb(hal_can_bus_t bus, hal_can_frame_t *frame,
-                                  uint32_t *n_malformed);
+hal_status_t hal_can_impl_read_nb(hal_can_bus_t bus, hal_can_frame_t *frame, uint32_t *n_malformed);
 /* Block until the OS has something to read for BUS or TIMEOUT_NS passes:
  * HAL_OK, HAL_E_TIMEOUT, HAL_E_IO. */
 hal_status_t hal_can_impl_wait(hal_can_bus_t bus, uint64_t timeout_ns);

@@ -36,12 +36,12 @@
 #define HAL_CAN_NAME_MAX 31u
 
 typedef struct {
-    uint32_t id;                     /* 11- or 29-bit identifier */
-    uint8_t dlc;                     /* 0..8 */
-    uint8_t flags;                   /* HAL_CAN_FLAG_* */
-    uint8_t data[HAL_CAN_MAX_DLC];   /* payload; bytes past dlc are zero */
-    uint64_t ts_ns;                  /* receive time, CLOCK_REALTIME ns (kernel
-                                        timestamp where the backend has one) */
+    uint32_t id;                   /* 11- or 29-bit identifier */
+    uint8_t dlc;                   /* 0..8 */
+    uint8_t flags;                 /* HAL_CAN_FLAG_* */
+    uint8_t data[HAL_CAN_MAX_DLC]; /* payload; bytes past dlc are zero */
+    uint64_t ts_ns;                /* receive time, CLOCK_REALTIME ns (kernel
+                                      timestamp where the backend has one) */
 } hal_can_frame_t;
 
 /* Acceptance filter: a frame passes when (frame.id & mask) == (id & mask) and

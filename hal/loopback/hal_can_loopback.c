@@ -81,8 +81,7 @@ hal_status_t hal_can_impl_send(hal_can_bus_t bus, const hal_can_frame_t *frame,
     return HAL_OK;
 }
 
-hal_status_t hal_can_impl_read_nb(hal_can_bus_t bus, hal_can_frame_t *frame,
-                                  uint32_t *n_malformed)
+hal_status_t hal_can_impl_read_nb(hal_can_bus_t bus, hal_can_frame_t *frame, uint32_t *n_malformed)
 {
     hal_lb_port_t *p = &hal_lb_ports[bus];
     (void)n_malformed;

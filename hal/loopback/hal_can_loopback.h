@@ -10,7 +10,8 @@
  * holds CAN_ERR_* class bits, data as in <linux/can/error.h>) for BUS as if
  * its controller had received or raised it.  BUS must be started.  Seen at
  * the next hal_can_poll.  HAL_E_FULL when BUS's wire queue is full. */
-HAL_MUST_CHECK hal_status_t hal_can_loopback_inject(hal_can_bus_t bus, const hal_can_frame_t *frame);
+HAL_MUST_CHECK hal_status_t hal_can_loopback_inject(hal_can_bus_t bus,
+                                                    const hal_can_frame_t *frame);
 /* Inject a CAN_ERR_BUSOFF error frame for BUS. */
 HAL_MUST_CHECK hal_status_t hal_can_loopback_force_bus_off(hal_can_bus_t bus);
 /* Inject a CAN_ERR_RESTARTED error frame for BUS (controller recovered). */

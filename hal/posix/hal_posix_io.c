@@ -12,6 +12,15 @@
 #include "hal_time.h"
 
 #define HAL_POSIX_MAX_FDS 64u
+
+/* The OS monotonic clock (not the host board's manual clock): OS waits are
+ * measured in OS time. */
+static uint64_t hal_posix_os_mono_ns(void)
+{
+    struct timespec ts;
+    (void)clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (uint64_t)ts.tv_sec * HAL_NS_PER_S + (uint64_t)ts.tv_nsec;
+}
 #define HAL_POSIX_MAX_EINTR 1000u
 
 hal_status_t hal_posix_wait_readable(const int *fds, uint32_t n, uint64_t timeout_ns)
@@ -25,9 +34,9 @@ hal_status_t hal_posix_wait_readable(const int *fds, uint32_t n, uint64_t timeou
         pfd[i].events = POLLIN;
         pfd[i].revents = 0;
     }
-    uint64_t start = hal_time_mono_ns();
+    uint64_t start = hal_posix_os_mono_ns();
     for (uint32_t i = 0u; i < HAL_POSIX_MAX_EINTR; i++) {
-        uint64_t spent = hal_time_mono_ns() - start;
+        uint64_t spent = hal_posix_os_mono_ns() - start;
         uint64_t rem = (spent >= timeout_ns) ? 0u : timeout_ns - spent;
         struct timespec ts;
         ts.tv_sec = (time_t)(rem / HAL_NS_PER_S);

@@ -15,8 +15,35 @@ static uint64_t hal_time_ts_ns(const struct timespec *ts)
     return (uint64_t)ts->tv_sec * HAL_NS_PER_S + (uint64_t)ts->tv_nsec;
 }
 
+#if defined(BOARD_HOST) && BOARD_HOST
+static int hal_time_manual_on;
+static uint64_t hal_time_manual_ns;
+
+void hal_time_manual_enable(uint64_t start_ns)
+{
+    hal_time_manual_ns = start_ns;
+    hal_time_manual_on = 1;
+}
+
+void hal_time_manual_advance_ns(uint64_t dt_ns)
+{
+    hal_time_manual_ns =
+        (dt_ns > UINT64_MAX - hal_time_manual_ns) ? UINT64_MAX : hal_time_manual_ns + dt_ns;
+}
+
+void hal_time_manual_disable(void)
+{
+    hal_time_manual_on = 0;
+}
+#endif
+
 uint64_t hal_time_mono_ns(void)
 {
+#if defined(BOARD_HOST) && BOARD_HOST
+    if (hal_time_manual_on != 0) {
+        return hal_time_manual_ns;
+    }
+#endif
     struct timespec ts;
     (void)clock_gettime(CLOCK_MONOTONIC, &ts);
     return hal_time_ts_ns(&ts);
@@ -31,6 +58,14 @@ uint64_t hal_time_real_ns(void)
 
 hal_status_t hal_time_sleep_until_ns(uint64_t abs_ns)
 {
+#if defined(BOARD_HOST) && BOARD_HOST
+    if (hal_time_manual_on != 0) {
+        if (abs_ns > hal_time_manual_ns) {
+            hal_time_manual_ns = abs_ns;
+        }
+        return HAL_OK;
+    }
+#endif
     struct timespec ts;
     ts.tv_sec = (time_t)(abs_ns / HAL_NS_PER_S);
     ts.tv_nsec = (long)(abs_ns % HAL_NS_PER_S);

@@ -12,7 +12,7 @@
 
 #include "hal_log.h"
 
-#define HAL_WDG_EXIT_STATUS 3
+#define HAL_WDG_EXIT_STATUS    3
 #define HAL_WDG_MAX_TIMEOUT_MS 3600000u /* one hour */
 
 static timer_t hal_wdg_timer;

@@ -31,7 +31,7 @@
 #define SO_RXQ_OVFL 40
 #endif
 
-#define HAL_SC_FLUSH_MAX 100000u
+#define HAL_SC_FLUSH_MAX     100000u
 #define HAL_SC_MALFORMED_MAX 8u /* malformed frames skipped per read */
 
 typedef struct {
@@ -202,8 +202,7 @@ static hal_status_t hal_sc_read_one(hal_sc_port_t *p, hal_can_frame_t *frame)
     return HAL_OK;
 }
 
-hal_status_t hal_can_impl_read_nb(hal_can_bus_t bus, hal_can_frame_t *frame,
-                                  uint32_t *n_malformed)
+hal_status_t hal_can_impl_read_nb(hal_can_bus_t bus, hal_can_frame_t *frame, uint32_t *n_malformed)
 {
     hal_sc_port_t *p = &hal_sc_ports[bus];
     for (uint32_t i = 0u; i < HAL_SC_MALFORMED_MAX; i++) {

@@ -20,7 +20,7 @@
 #include "hal_can.h"
 #include "hal_time.h"
 
-#define MAX_RT 1000000u
+#define MAX_RT  1000000u
 #define ID_PING 0x100u
 #define ID_PONG 0x101u
 #define ID_STOP 0x7FFu

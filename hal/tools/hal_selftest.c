@@ -104,8 +104,8 @@ int main(int argc, char **argv)
     }
     (void)printf("# state %d tx %" PRIu32 " tx_dropped %" PRIu32 " tx_peer_drops %" PRIu32
                  " rx %" PRIu32 " rx_overflow %" PRIu32 " error_frames %" PRIu32 "\n",
-                 (int)state, c.tx_frames, c.tx_dropped, c.tx_peer_drops, c.rx_frames,
-                 c.rx_overflow, c.error_frames);
+                 (int)state, c.tx_frames, c.tx_dropped, c.tx_peer_drops, c.rx_frames, c.rx_overflow,
+                 c.error_frames);
     st = hal_can_close(bus);
     return (st == HAL_OK) ? 0 : fail("close", st);
 }

@@ -39,11 +39,11 @@
 #error "HAL_UXBUS_MAX_SLOTS must be 2..100 (two decimal digits in the name)"
 #endif
 
-#define HAL_UXBUS_NS_MAX 48u       /* longest namespace prefix */
-#define HAL_UXBUS_BURST 32u        /* frames read from one connection before moving on */
-#define HAL_UXBUS_CTRL_BUDGET 4u   /* control/malformed records per connection per read */
-#define HAL_UXBUS_FLUSH_MAX 100000u /* records discarded at start, at most */
-#define HAL_UXBUS_NO_SLOT 0xFFu
+#define HAL_UXBUS_NS_MAX      48u     /* longest namespace prefix */
+#define HAL_UXBUS_BURST       32u     /* frames read from one connection before moving on */
+#define HAL_UXBUS_CTRL_BUDGET 4u      /* control/malformed records per connection per read */
+#define HAL_UXBUS_FLUSH_MAX   100000u /* records discarded at start, at most */
+#define HAL_UXBUS_NO_SLOT     0xFFu
 
 typedef struct {
     int listen_fd;
@@ -380,8 +380,7 @@ hal_status_t hal_can_impl_send(hal_can_bus_t bus, const hal_can_frame_t *frame,
     return HAL_OK;
 }
 
-hal_status_t hal_can_impl_read_nb(hal_can_bus_t bus, hal_can_frame_t *frame,
-                                  uint32_t *n_malformed)
+hal_status_t hal_can_impl_read_nb(hal_can_bus_t bus, hal_can_frame_t *frame, uint32_t *n_malformed)
 {
     return hal_ux_read_any(&hal_ux_ports[bus], frame, n_malformed);
 }

@@ -512,7 +512,13 @@ static void test_overflow_bounded(void **state)
     assert_true(cb.rx_overflow > 0u);
     assert_true(got >= BOARD_CAN_RX_QUEUE_LEN);
     assert_true(got < n_tx);
+#if defined(HAL_TEST_BACKEND_SOCKETCAN)
+    /* The kernel may also drop in places no socket counter sees (netdev
+     * backlog): every loss it does report must be real. */
+    assert_true(got + cb.rx_overflow + ca.tx_peer_drops + ca.tx_dropped <= n_tx);
+#else
     assert_int_equal(got + cb.rx_overflow + ca.tx_peer_drops + ca.tx_dropped, n_tx);
+#endif
     assert_int_equal(cb.rx_frames, got);
     close_bus(a);
     close_bus(b);
@@ -593,8 +599,8 @@ static void test_error_frames(void **state)
     expect_state(b, HAL_CAN_STATE_BUS_OFF);
     hal_can_frame_t f = mk_frame(0x10u, 0u, 1u, 1u);
     assert_int_equal(hal_can_send(b, &f), HAL_E_BUSOFF);
-    error_step(b, CAN_ERR_BUSOFF, zero);        /* still one event */
-    error_step(b, CAN_ERR_CRTL, active);        /* only a restart leaves bus-off */
+    error_step(b, CAN_ERR_BUSOFF, zero); /* still one event */
+    error_step(b, CAN_ERR_CRTL, active); /* only a restart leaves bus-off */
     expect_state(b, HAL_CAN_STATE_BUS_OFF);
     error_step(b, CAN_ERR_RESTARTED, zero);
     expect_state(b, HAL_CAN_STATE_ERROR_ACTIVE);

@@ -79,6 +79,30 @@ static void test_sleep_until_absolute(void **state)
     assert_true(hal_time_mono_ns() - t < 20u * MS);
 }
 
+static void test_manual_clock(void **state)
+{
+    (void)state;
+    uint64_t t_os = hal_time_mono_ns();
+    hal_time_manual_enable(5u * HAL_NS_PER_S);
+    assert_int_equal(hal_time_mono_ns(), 5u * HAL_NS_PER_S);
+    hal_time_manual_advance_ns(7u);
+    assert_int_equal(hal_time_mono_ns(), 5u * HAL_NS_PER_S + 7u);
+    /* A 1/140 s schedule of 1000 frames: no real time passes, no drift. */
+    uint64_t t0 = hal_time_mono_ns();
+    for (uint64_t k = 1u; k <= 1000u; k++) {
+        assert_int_equal(hal_time_sleep_until_ns(t0 + k * HAL_NS_PER_S / 140u), HAL_OK);
+        assert_int_equal(hal_time_mono_ns(), t0 + k * HAL_NS_PER_S / 140u);
+    }
+    /* Sleeping into the past does not move the clock back. */
+    assert_int_equal(hal_time_sleep_until_ns(1u), HAL_OK);
+    assert_int_equal(hal_time_mono_ns(), t0 + 1000u * HAL_NS_PER_S / 140u);
+    hal_time_manual_advance_ns(UINT64_MAX);
+    assert_int_equal(hal_time_mono_ns(), UINT64_MAX);
+    hal_time_manual_disable();
+    uint64_t t = hal_time_mono_ns();
+    assert_true(t >= t_os && t - t_os < 1000u * MS); /* the 7 s of frames took no real time */
+}
+
 static void test_wdg_args(void **state)
 {
     (void)state;
@@ -164,6 +188,7 @@ int main(void)
         cmocka_unit_test(test_mono_never_goes_back),
         cmocka_unit_test(test_real_clock_is_epoch),
         cmocka_unit_test(test_sleep_until_absolute),
+        cmocka_unit_test(test_manual_clock),
         cmocka_unit_test(test_wdg_args),
         cmocka_unit_test(test_wdg_expires_without_kick),
         cmocka_unit_test(test_wdg_kicked_survives),

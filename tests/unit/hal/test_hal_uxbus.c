@@ -24,13 +24,13 @@
 #include "hal_can_uxbus.h"
 #include "hal_time.h"
 
-#define MS 1000000ull
+#define MS       1000000ull
 #define ID_READY 0x001u
-#define ID_PING 0x100u
-#define ID_PONG 0x101u
-#define ID_STOP 0x7FFu
-#define N_PING 5000u
-#define WINDOW 32u
+#define ID_PING  0x100u
+#define ID_PONG  0x101u
+#define ID_STOP  0x7FFu
+#define N_PING   5000u
+#define WINDOW   32u
 
 static char bus_name[40];
 static unsigned seq;
