@@ -7,7 +7,15 @@
  * Receive is polled: hal_can_poll() drains at most BOARD_CAN_POLL_MAX_FRAMES
  * frames from the OS into the bus's static queue, hal_can_recv() pops one.
  * hal_can_send() never blocks.  Error frames are delivered through the queue
- * with HAL_CAN_FLAG_ERR and also update the bus state and counters.
+ * with HAL_CAN_FLAG_ERR (id = CAN_ERR_* class bits, data as in
+ * <linux/can/error.h>), are never removed by acceptance filters, and also
+ * update the bus state and counters.  A bus never receives its own frames;
+ * two handles opened on the same name in one process see each other's.
+ *
+ * Where a lost frame is counted: a full static queue -> rx_overflow; the OS
+ * dropped it before us (SocketCAN SO_RXQ_OVFL, loopback wire queue) ->
+ * rx_overflow; the sender's path was full -> tx_dropped (HAL_E_AGAIN); uxbus
+ * only: one receiver's queue was full -> that sender's tx_peer_drops.
  *
  * The backend (socketcan, loopback, uxbus) is chosen by the board at link
  * time; hal/common checks every argument and owns the tables, then calls
@@ -79,12 +87,19 @@ typedef struct {
 
 typedef uint8_t hal_can_bus_t; /* index into the HAL's static bus table */
 
-/* Open interface IFNAME (e.g. "vcan0", or a uxbus name "ecu1") -> *bus. */
+/* Open interface IFNAME (e.g. "vcan0", or a uxbus name "ecu1") -> *bus.
+ * HAL_E_INVAL: bad name; HAL_E_NOBUS: no such interface (socketcan);
+ * HAL_E_FULL: bus table (or uxbus slots) full; HAL_E_NOTSUP: kernel without
+ * CAN (socketcan).  The bus is STOPPED until hal_can_start. */
 HAL_MUST_CHECK hal_status_t hal_can_open(const char *ifname, hal_can_bus_t *bus);
-/* Add an acceptance filter; only between open and start. */
+/* Add an acceptance filter; only between open and start (HAL_E_STATE after),
+ * at most BOARD_CAN_MAX_FILTERS (HAL_E_FULL). */
 HAL_MUST_CHECK hal_status_t hal_can_add_filter(hal_can_bus_t bus, const hal_can_filter_t *flt);
 HAL_MUST_CHECK hal_status_t hal_can_start(hal_can_bus_t bus);
-/* Non-blocking send; HAL_E_AGAIN when the transmit path is full. */
+/* Non-blocking send; HAL_E_AGAIN when the transmit path is full (socketcan;
+ * uxbus and loopback never refuse), HAL_E_BUSOFF while bus-off, HAL_E_STATE
+ * before start, HAL_E_INVAL for a bad frame (dlc > 8, id beyond its mask,
+ * unknown flags, or HAL_CAN_FLAG_ERR). */
 HAL_MUST_CHECK hal_status_t hal_can_send(hal_can_bus_t bus, const hal_can_frame_t *frame);
 /* Drain up to BOARD_CAN_POLL_MAX_FRAMES frames into the static queue;
  * *n_rx (may be NULL) gets how many were queued.  HAL_E_OVERFLOW when
@@ -93,7 +108,9 @@ HAL_MUST_CHECK hal_status_t hal_can_poll(hal_can_bus_t bus, uint32_t *n_rx);
 /* Pop the oldest queued frame; HAL_E_AGAIN when the queue is empty. */
 HAL_MUST_CHECK hal_status_t hal_can_recv(hal_can_bus_t bus, hal_can_frame_t *frame);
 /* Block until a frame can be read on BUS, or TIMEOUT_NS passes
- * (HAL_E_TIMEOUT).  Returns at once when the queue is not empty. */
+ * (HAL_E_TIMEOUT).  Returns at once when the queue is not empty.  It drains
+ * the OS like hal_can_poll, so after HAL_OK hal_can_recv succeeds; a loss seen
+ * meanwhile is reported by the next hal_can_poll.  TIMEOUT_NS 0: just look. */
 HAL_MUST_CHECK hal_status_t hal_can_wait(hal_can_bus_t bus, uint64_t timeout_ns);
 HAL_MUST_CHECK hal_status_t hal_can_get_state(hal_can_bus_t bus, hal_can_state_t *state,
                                               hal_can_counters_t *counters);
