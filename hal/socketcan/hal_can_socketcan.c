@@ -5,7 +5,7 @@
  * - open: socket(PF_CAN, SOCK_RAW, CAN_RAW), SIOCGIFINDEX by name (unknown
  *   name -> HAL_E_NOBUS), an empty CAN_RAW_FILTER (nothing received before
  *   start), SO_TIMESTAMPNS (kernel receive stamps), SO_RXQ_OVFL (kernel
- *   drop counter), bind.
+ *   drop counter; read directly with SO_MEMINFO at each poll), bind.
  * - start: CAN_RAW_FILTER from the HAL filter table (all frames when it is
  *   empty), CAN_RAW_ERR_FILTER = every error class, then flush.
  * - send: write() one struct can_frame; EAGAIN/ENOBUFS -> HAL_E_AGAIN.
@@ -14,6 +14,7 @@
 #include <linux/can.h>
 #include <linux/can/error.h>
 #include <linux/can/raw.h>
+#include <linux/sock_diag.h>
 #include <net/if.h>
 #include <stddef.h>
 #include <string.h>
@@ -222,7 +223,16 @@ hal_status_t hal_can_impl_wait(hal_can_bus_t bus, uint64_t timeout_ns)
 
 uint32_t hal_can_impl_rx_drops(hal_can_bus_t bus)
 {
-    return hal_sc_ports[bus].kernel_drops;
+    hal_sc_port_t *p = &hal_sc_ports[bus];
+    /* SO_RXQ_OVFL only tells on the next frame queued after a loss; the
+     * socket's drop counter (SO_MEMINFO) is current. */
+    uint32_t mem[SK_MEMINFO_VARS];
+    socklen_t len = (socklen_t)sizeof(mem);
+    if (getsockopt(p->fd, SOL_SOCKET, SO_MEMINFO, mem, &len) == 0 &&
+        len >= (socklen_t)((SK_MEMINFO_DROPS + 1u) * sizeof(uint32_t))) {
+        p->kernel_drops = mem[SK_MEMINFO_DROPS];
+    }
+    return p->kernel_drops;
 }
 
 void hal_can_impl_close(hal_can_bus_t bus)

@@ -512,13 +512,9 @@ static void test_overflow_bounded(void **state)
     assert_true(cb.rx_overflow > 0u);
     assert_true(got >= BOARD_CAN_RX_QUEUE_LEN);
     assert_true(got < n_tx);
-#if defined(HAL_TEST_BACKEND_SOCKETCAN)
-    /* The kernel may also drop in places no socket counter sees (netdev
-     * backlog): every loss it does report must be real. */
-    assert_true(got + cb.rx_overflow + ca.tx_peer_drops + ca.tx_dropped <= n_tx);
-#else
+    print_message("%s: sent %u, received %u, rx_overflow %u, tx_dropped %u, tx_peer_drops %u\n",
+                  BACKEND_NAME, n_tx, got, cb.rx_overflow, ca.tx_dropped, ca.tx_peer_drops);
     assert_int_equal(got + cb.rx_overflow + ca.tx_peer_drops + ca.tx_dropped, n_tx);
-#endif
     assert_int_equal(cb.rx_frames, got);
     close_bus(a);
     close_bus(b);
