@@ -201,6 +201,13 @@ static int bench(uint32_t n_rt)
     return 0;
 }
 #elif defined(HAL_BENCH_LOOPBACK)
+static int cmp_u64(const void *a, const void *b)
+{
+    uint64_t x = *(const uint64_t *)a;
+    uint64_t y = *(const uint64_t *)b;
+    return (x > y) - (x < y);
+}
+
 static int bench(uint32_t n_rt)
 {
     hal_can_bus_t a, b;
@@ -241,13 +248,28 @@ static int bench(uint32_t n_rt)
         }
     }
     uint64_t t_batch = hal_time_mono_ns() - t0;
+    /* Wake-up lateness of a 140 Hz absolute schedule for 2 s. */
+    static uint64_t late_ns[280];
+    const uint64_t t_start = hal_time_mono_ns() + 1000000u;
+    for (uint64_t k = 1u; k <= 280u; k++) {
+        uint64_t target = t_start + k * HAL_NS_PER_S / 140u;
+        if ((st = hal_time_sleep_until_ns(target)) != HAL_OK) {
+            return die("sleep_until", st);
+        }
+        late_ns[k - 1u] = hal_time_mono_ns() - target;
+    }
+    qsort(late_ns, 280u, sizeof(late_ns[0]), cmp_u64);
     (void)printf("### HAL CAN: loopback in one process (hal_bench, board %s)\n\n", BOARD_NAME);
     (void)printf("| measure | value |\n| --- | --- |\n");
     (void)printf("| send + poll + recv, one frame at a time | %.0f ns per frame (%" PRIu32
                  " frames) |\n",
                  (double)t_single / (double)n, n);
-    (void)printf("| send x%" PRIu32 ", one poll, recv x%" PRIu32 " | %.0f ns per frame |\n\n",
-                 batch, batch, (double)t_batch / (double)(n_batches * batch));
+    (void)printf("| send x%" PRIu32 ", one poll, recv x%" PRIu32 " | %.0f ns per frame |\n", batch,
+                 batch, (double)t_batch / (double)(n_batches * batch));
+    (void)printf("| hal_time_sleep_until_ns at 140 Hz for 2 s: lateness p50 / p99 / max | "
+                 "%.3f / %.3f / %.3f ms |\n\n",
+                 (double)late_ns[140] / 1e6, (double)late_ns[277] / 1e6,
+                 (double)late_ns[279] / 1e6);
     return 0;
 }
 #else
