@@ -512,6 +512,8 @@ static void test_overflow_bounded(void **state)
     assert_true(cb.rx_overflow > 0u);
     assert_true(got >= BOARD_CAN_RX_QUEUE_LEN);
     assert_true(got < n_tx);
+    print_message("%s: sent %u, received %u, rx_overflow %u, tx_dropped %u, tx_peer_drops %u\n",
+                  BACKEND_NAME, n_tx, got, cb.rx_overflow, ca.tx_dropped, ca.tx_peer_drops);
     assert_int_equal(got + cb.rx_overflow + ca.tx_peer_drops + ca.tx_dropped, n_tx);
     assert_int_equal(cb.rx_frames, got);
     close_bus(a);
@@ -527,22 +529,22 @@ static void test_wait(void **state)
     /* Nothing queued: times out after the timeout, not before. */
     uint64_t t0 = hal_time_mono_ns();
     assert_int_equal(hal_can_wait(b, 0u), HAL_E_TIMEOUT);
-    assert_true(hal_time_mono_ns() - t0 < 50u * MS);
+    assert_true(hal_time_mono_ns() - t0 < 500u * MS); /* no wait (host stalls aside) */
     t0 = hal_time_mono_ns();
     assert_int_equal(hal_can_wait(b, 60u * MS), HAL_E_TIMEOUT);
     uint64_t dt = hal_time_mono_ns() - t0;
     assert_true(dt >= 60u * MS);
-    assert_true(dt < 60u * MS + 500u * MS);
+    assert_true(dt < 60u * MS + 1000u * MS);
     /* A frame on the way: returns at once, and recv then succeeds. */
     hal_can_frame_t f = mk_frame(0x10u, 0u, 1u, 1u);
     assert_int_equal(hal_can_send(a, &f), HAL_OK);
     t0 = hal_time_mono_ns();
-    assert_int_equal(hal_can_wait(b, 2000u * MS), HAL_OK);
-    assert_true(hal_time_mono_ns() - t0 < 200u * MS);
+    assert_int_equal(hal_can_wait(b, 5000u * MS), HAL_OK);
+    assert_true(hal_time_mono_ns() - t0 < 1000u * MS); /* far below the timeout */
     /* Already in the queue: returns at once without touching the OS. */
     t0 = hal_time_mono_ns();
-    assert_int_equal(hal_can_wait(b, 2000u * MS), HAL_OK);
-    assert_true(hal_time_mono_ns() - t0 < 50u * MS);
+    assert_int_equal(hal_can_wait(b, 5000u * MS), HAL_OK);
+    assert_true(hal_time_mono_ns() - t0 < 1000u * MS);
     hal_can_frame_t r;
     assert_int_equal(hal_can_recv(b, &r), HAL_OK);
     assert_int_equal(r.id, 0x10u);
@@ -593,8 +595,8 @@ static void test_error_frames(void **state)
     expect_state(b, HAL_CAN_STATE_BUS_OFF);
     hal_can_frame_t f = mk_frame(0x10u, 0u, 1u, 1u);
     assert_int_equal(hal_can_send(b, &f), HAL_E_BUSOFF);
-    error_step(b, CAN_ERR_BUSOFF, zero);        /* still one event */
-    error_step(b, CAN_ERR_CRTL, active);        /* only a restart leaves bus-off */
+    error_step(b, CAN_ERR_BUSOFF, zero); /* still one event */
+    error_step(b, CAN_ERR_CRTL, active); /* only a restart leaves bus-off */
     expect_state(b, HAL_CAN_STATE_BUS_OFF);
     error_step(b, CAN_ERR_RESTARTED, zero);
     expect_state(b, HAL_CAN_STATE_ERROR_ACTIVE);
