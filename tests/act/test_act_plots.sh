@@ -32,3 +32,11 @@ awk -F, 'NR > 1 && $1 >= 0.6 { d70 = $3 - $2; d140 = $4 - $2; s70 += d70 * d70; 
      END { r70 = sqrt(s70 / n); r140 = sqrt(s140 / n);
            printf "tail rms error: 70 Hz %.4f mm, 140 Hz %.6f mm\n", r70, r140;
            exit !(r70 > 0.3 && r140 < 0.001) }' "$OUT/fig3_abfcu.csv"
+# The plant libraries are pure: no heap, no I/O, no clock, no libc PRNG.
+for lib in "$BUILD/host/lib/libmodel_act.a" "$BUILD/host/lib/libmodel_sens.a"; do
+    [ -f "$lib" ] || { echo "FAIL: missing $lib"; exit 1; }
+    bad=$(nm -u "$lib" | awk '{print $2}' |
+        grep -E '^(malloc|calloc|realloc|free|fopen|fclose|printf|fprintf|puts|fwrite|fputs|write|read|time|clock_gettime|gettimeofday|rand|srand|random)$' || true)
+    [ -z "$bad" ] || { echo "FAIL: $lib uses: $bad"; exit 1; }
+    echo "ok $(basename "$lib"): no heap, I/O or clock symbols"
+done
