@@ -83,14 +83,15 @@ static void test_params_named_errors(void **st)
 
 /* Spool lag: a current step gives u(t) = c (1 - exp(-t/tau)) and, in the
  * linear region, x(t) = x0 + v_ss (t - tau (1 - exp(-t/tau))). */
-static void test_servo_step_and_ramp(void **st)
+static void servo_step_and_ramp(double tau_s)
 {
-    (void)st;
     mdl_vacu_params_t p;
     mdl_vacu_state_t s;
     mdl_vacu_out_t o;
     mdl_vacu_params_default(&p);
-    p.ram.tau_sv_s = 5e-3; /* longer lag than default so it spans frames */
+    if (tau_s > 0.0) {
+        p.ram.tau_sv_s = tau_s;
+    }
     assert_int_equal(mdl_vacu_init(&s, &p, 0.010), MDL_ACT_OK);
     const double i = 3.0, tau = p.ram.tau_sv_s;
     const double v_ss = p.ram.q_rated_m3ps * (i / p.ram.i_rated_ma) / p.ram.area_m2;
@@ -112,6 +113,13 @@ static void test_servo_step_and_ramp(void **st)
         mdl_vacu_step(&s, &p, &in, &o, DT);
     }
     assert_float_equal(o.v_mps, 0.5 * v_ss, 1e-6 * v_ss);
+}
+
+static void test_servo_step_and_ramp(void **st)
+{
+    (void)st;
+    servo_step_and_ramp(0.0);  /* documented default, 1 ms */
+    servo_step_and_ramp(5e-3); /* a lag spanning frames */
 }
 
 static void test_vacu_rate_limit_stops_saturation(void **st)

@@ -147,6 +147,68 @@ static void test_lag_range_resolution_noise(void **st)
     assert_float_equal(sd, sd_exp, 0.05 * sd_exp);
 }
 
+/* Every analogue lane, noise and quantisation off: a step of a quarter of
+ * the span follows 1 - exp(-t/tau) at its documented time constant, at
+ * 140 Hz and (the lag coefficients are re-cached) at 70 Hz. */
+static void test_all_lanes_time_constants(void **st)
+{
+    (void)st;
+    mdl_sens_params_default(&P);
+    for (int c = 0; c < MDL_SENS_NCHAN; c++) {
+        P.ch[c].noise_sd = 0.0;
+        P.ch[c].res = 0.0;
+    }
+    mdl_sens_in_t lo = nominal_in(), hi;
+    double *lo_v[MDL_SENS_NCHAN] = {&lo.n1_rpm,
+                                    &lo.n1_rpm,
+                                    &lo.n2_rpm,
+                                    &lo.n2_rpm,
+                                    &lo.t1_k,
+                                    &lo.p1_pa,
+                                    &lo.p3_pa,
+                                    &lo.pjp_pa,
+                                    &lo.tbt_k,
+                                    &lo.tbt_k,
+                                    &lo.p_fuel_pa,
+                                    &lo.p_oil_pa,
+                                    &lo.t_oil_k,
+                                    &lo.vib_mmps,
+                                    &lo.rh_flame_frac,
+                                    &lo.lvdt_mmv_frac,
+                                    &lo.lvdt_rh_frac[0],
+                                    &lo.lvdt_rh_frac[1],
+                                    &lo.lvdt_vigv_frac,
+                                    &lo.lvdt_noz_frac};
+    for (int c = 0; c < MDL_SENS_NCHAN; c++) {
+        const mdl_sens_chan_params_t *ch = &P.ch[c];
+        *lo_v[c] = ch->min + 0.25 * (ch->max - ch->min);
+    }
+    hi = lo;
+    double *hi_v[MDL_SENS_NCHAN];
+    for (int c = 0; c < MDL_SENS_NCHAN; c++) {
+        hi_v[c] = (double *)((char *)&hi + ((char *)lo_v[c] - (char *)&lo));
+        *hi_v[c] = P.ch[c].min + 0.5 * (P.ch[c].max - P.ch[c].min);
+    }
+    for (int div = 1; div <= 2; div++) {
+        double dt = div * DT;
+        assert_int_equal(mdl_sens_init(&S, &P, 11u), MDL_SENS_OK);
+        assert_int_equal(mdl_sens_step(&S, &P, &lo, &O, dt), MDL_SENS_OK);
+        for (int k = 1; k <= 30; k++) {
+            assert_int_equal(mdl_sens_step(&S, &P, &hi, &O, dt), MDL_SENS_OK);
+            for (int c = 0; c < MDL_SENS_NCHAN; c++) {
+                const mdl_sens_chan_params_t *ch = &P.ch[c];
+                double span = ch->max - ch->min;
+                double y = *hi_v[c] - (*hi_v[c] - *lo_v[c]) * exp(-k * dt / ch->tau_s);
+                if (ch->is_speed) {
+                    assert_float_equal(O.reading[c], mdl_sens_speed_quantise(ch, y), 1e-6);
+                } else {
+                    assert_float_equal(O.reading[c], y, 1e-9 * span);
+                }
+            }
+        }
+    }
+}
+
 static void test_speed_probe_quantisation(void **st)
 {
     (void)st;
@@ -317,6 +379,7 @@ int main(void)
         cmocka_unit_test(test_prng_reference_and_normal),
         cmocka_unit_test(test_seed_reproduces_noise),
         cmocka_unit_test(test_lag_range_resolution_noise),
+        cmocka_unit_test(test_all_lanes_time_constants),
         cmocka_unit_test(test_speed_probe_quantisation),
         cmocka_unit_test(test_failure_modes_per_lane),
         cmocka_unit_test(test_failure_readings_by_type),
