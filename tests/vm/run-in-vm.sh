@@ -23,7 +23,8 @@
 #
 # The guest chroots into the host's root, shared read-only over 9p, so host
 # binaries run unchanged, in the caller's working directory, with the
-# caller's exported environment plus PSSM_VM=1 and PSSM_VM_OUT.  /tmp, /run and
+# caller's exported environment plus PSSM_VM=1 and PSSM_VM_OUT (the native
+# path sets PSSM_VM=0).  /tmp, /run and
 # /dev/shm are guest tmpfs (a working directory below /tmp stays visible, read
 # only; /tmp itself as working directory shows the empty guest tmpfs).  COMMAND's stdin is /dev/null; its stdout and stderr
 # are streamed to ours (separately).  Exit status: COMMAND's; 124 on timeout;
@@ -137,7 +138,7 @@ trap 'exit 143' TERM
 # otherwise existing vcan interfaces are used.
 # ---------------------------------------------------------------------------
 run_native() {
-    export PSSM_VM_OUT=$out
+    export PSSM_VM_OUT=$out PSSM_VM=0
     local setup
     # shellcheck disable=SC2016
     setup='set -e
