@@ -10,7 +10,8 @@
 #   --timeout S           kill the VM (or the native command) after S seconds
 #                         and exit 124 (default 300; boot included)
 #   --mem M               guest memory, MiB (default 1024)
-#   --smp N               guest CPUs (default 2)
+#   --smp N               guest CPUs (default 1: under TCG a second vCPU makes
+#                         process-to-process wakeups 4-30x slower, docs/vm.md)
 #   --out DIR             writable folder shared with the guest at the same
 #                         path (default: a temporary folder, removed at exit);
 #                         the command sees it as $PSSM_VM_OUT
@@ -19,6 +20,7 @@
 #                         namespace with fresh vcan interfaces)
 #   --shell               boot, set everything up, then an interactive busybox
 #                         shell on the console instead of COMMAND
+#   --timing FILE         write boot and run times (key=value lines) to FILE
 #   --verbose             kernel console and harness notes to stderr
 #
 # The guest chroots into the host's root, shared read-only over 9p, so host
@@ -43,13 +45,14 @@ export PATH="$PATH:/usr/sbin:/sbin"
 vcan=1
 timeout_s=300
 mem_mib=1024
-smp=2
+smp=1
+timing=""
 out=""
 native_ok=0
 shell=0
 verbose=0
 
-usage() { sed -n '6,23p' "$0" >&2; }
+usage() { awk 'NR > 1 && /^#/ { sub(/^# ?/, ""); print; next } NR > 1 { exit }' "$0" >&2; }
 need_arg() { [ $# -ge 2 ] && [ -n "$2" ] || pssm_vm_die "option $1 needs a value"; }
 is_uint() { [[ "$1" =~ ^[0-9]+$ ]]; }
 
@@ -82,6 +85,11 @@ while [ $# -gt 0 ]; do
     --out)
         need_arg "$@"
         out=$2
+        shift 2
+        ;;
+    --timing)
+        need_arg "$@"
+        timing=$2
         shift 2
         ;;
     --native-if-possible) native_ok=1 && shift ;;
@@ -168,6 +176,9 @@ exec "$@"'
         rc=$?
     fi
     [ "$rc" -eq 124 ] && pssm_vm_note "timeout after ${timeout_s} s (native)"
+    if [ -n "$timing" ]; then
+        printf 'mode=native\nhost_total_ms=%s\n' "$(($(now_ms) - t_start))" >"$timing"
+    fi
     return "$rc"
 }
 
@@ -342,6 +353,7 @@ else
     stty -F /dev/ttyS1 raw -echo
     stty -F /dev/ttyS2 raw -echo
 fi
+cut -d' ' -f1 /proc/uptime >/ctl/done_s
 echo "$rc" >/ctl/status
 sync
 umount "$R$PSSM_OUT" 2>/dev/null
@@ -476,6 +488,17 @@ t_end=$(now_ms)
 if [ -f "$ctl/vcan_up_s" ]; then
     note "guest: vcan up at $(cat "$ctl/vcan_up_s") s, ready at $(cat "$ctl/ready_s" 2>/dev/null) s of guest uptime;" \
         "host: qemu ran $((t_end - t_boot)) ms, whole $((t_end - t_start)) ms"
+fi
+if [ -n "$timing" ]; then
+    {
+        echo "mode=vm"
+        echo "guest_vcan_up_s=$(cat "$ctl/vcan_up_s" 2>/dev/null)"
+        echo "guest_ready_s=$(cat "$ctl/ready_s" 2>/dev/null)"
+        echo "guest_done_s=$(cat "$ctl/done_s" 2>/dev/null)"
+        echo "host_to_qemu_ms=$((t_boot - t_start))"
+        echo "host_qemu_ms=$((t_end - t_boot))"
+        echo "host_total_ms=$((t_end - t_start))"
+    } >"$timing"
 fi
 if [ -f "$ctl/status" ]; then
     rc=$(cat "$ctl/status")
