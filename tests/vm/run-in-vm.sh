@@ -126,7 +126,7 @@ else
     mkdir -p -- "$out" || pssm_vm_die "cannot create --out folder '$out'"
     out=$(cd -- "$out" && pwd -P) || pssm_vm_die "cannot enter --out folder"
 fi
-case "$out" in *[[:space:]]* | *,*) pssm_vm_die "--out path must not contain spaces or commas: '$out'" ;; esac
+case "$out" in *[[:space:]]* | *,* | *\'* | *\\*) pssm_vm_die "--out path must not contain spaces, commas, quotes or backslashes: '$out'" ;; esac
 ctl=""
 qpid=""
 relays=()
@@ -160,7 +160,7 @@ done
 shift
 exec "$@"'
     local rc
-    if [ "$(id -u)" -eq 0 ] && command -v unshare >/dev/null 2>&1; then
+    if [ "$(id -u)" -eq 0 ] && unshare --net -- true 2>/dev/null; then
         note "native: private network namespace with $vcan vcan interface(s)"
         timeout -k 5 "$timeout_s" unshare --net -- /bin/sh -c "$setup" sh "$vcan" "$@" </dev/null
         rc=$?
@@ -249,6 +249,11 @@ fi
 # Modules, in load order (dependencies first, from modules.dep).
 modules_wanted="can can-raw can-bcm can-gw can-dev vcan virtio_pci 9pnet_virtio 9p"
 
+self_hash=$(cat "$0" "$here/lib.sh" | sha256sum | cut -c1-16)
+key=$(printf '%s\n' "$abi" "$kdir" "$modules_wanted" "$self_hash" | sha256sum | cut -c1-16)
+initrd_dir=$cache/initramfs
+initrd=$initrd_dir/initramfs-$abi-$key.cpio
+
 # modpath NAME -> path relative to $moddir of NAME's module file (- and _ equal)
 modpath() {
     local re=${1//[-_]/[-_]}
@@ -268,19 +273,17 @@ visit() { # $1 relative module path
     for d in $deps; do visit "$d"; done
     load_order+=("$p")
 }
-for m in $modules_wanted; do
-    p=$(modpath "$m")
-    if [ -z "$p" ]; then
-        builtin_mod "$m" && continue
-        pssm_vm_die "module $m not found in $moddir"
-    fi
-    visit "$p"
-done
-
-self_hash=$(cat "$0" "$here/lib.sh" | sha256sum | cut -c1-16)
-key=$(printf '%s\n' "$abi" "$kdir" "${load_order[@]}" "$self_hash" | sha256sum | cut -c1-16)
-initrd_dir=$cache/initramfs
-initrd=$initrd_dir/initramfs-$abi-$key.cpio
+resolve_modules() {
+    local m p
+    for m in $modules_wanted; do
+        p=$(modpath "$m")
+        if [ -z "$p" ]; then
+            builtin_mod "$m" && continue
+            pssm_vm_die "module $m not found in $moddir"
+        fi
+        visit "$p"
+    done
+}
 
 write_init() { # the guest's /init, busybox sh
     cat <<'INIT'
@@ -362,6 +365,7 @@ INIT
 }
 
 build_initrd() {
+    resolve_modules
     mkdir -p "$initrd_dir" || pssm_vm_die "cannot create $initrd_dir"
     local w
     w=$(mktemp -d "$initrd_dir/.build.XXXXXX") || pssm_vm_die "mktemp in $initrd_dir"
@@ -427,7 +431,7 @@ qargs=(
     -kernel "${PSSM_VM_KERNEL:-$kernel}" -initrd "$initrd"
     -append "console=ttyS0 ${PSSM_VM_APPEND:-quiet} panic=-1 mitigations=off"
     -net none
-    -virtfs "local,path=$ctl,mount_tag=ctl,security_model=none,multidevs=remap"
+    -virtfs "local,path=${ctl//,/,,},mount_tag=ctl,security_model=none,multidevs=remap"
     -virtfs "local,path=/,mount_tag=root,security_model=none,readonly=on,multidevs=remap"
     -virtfs "local,path=$out,mount_tag=out,security_model=none,multidevs=remap"
 )
