@@ -10,7 +10,8 @@
 #   --timeout S           kill the VM (or the native command) after S seconds
 #                         and exit 124 (default 300; boot included)
 #   --mem M               guest memory, MiB (default 1024)
-#   --smp N               guest CPUs (default 2)
+#   --smp N               guest CPUs (default 1: under TCG a second vCPU makes
+#                         process-to-process wakeups 4-30x slower, docs/vm.md)
 #   --out DIR             writable folder shared with the guest at the same
 #                         path (default: a temporary folder, removed at exit);
 #                         the command sees it as $PSSM_VM_OUT
@@ -19,11 +20,13 @@
 #                         namespace with fresh vcan interfaces)
 #   --shell               boot, set everything up, then an interactive busybox
 #                         shell on the console instead of COMMAND
+#   --timing FILE         write boot and run times (key=value lines) to FILE
 #   --verbose             kernel console and harness notes to stderr
 #
 # The guest chroots into the host's root, shared read-only over 9p, so host
 # binaries run unchanged, in the caller's working directory, with the
-# caller's exported environment plus PSSM_VM=1 and PSSM_VM_OUT.  /tmp, /run and
+# caller's exported environment plus PSSM_VM=1 and PSSM_VM_OUT (the native
+# path sets PSSM_VM=0).  /tmp, /run and
 # /dev/shm are guest tmpfs (a working directory below /tmp stays visible, read
 # only; /tmp itself as working directory shows the empty guest tmpfs).  COMMAND's stdin is /dev/null; its stdout and stderr
 # are streamed to ours (separately).  Exit status: COMMAND's; 124 on timeout;
@@ -42,13 +45,14 @@ export PATH="$PATH:/usr/sbin:/sbin"
 vcan=1
 timeout_s=300
 mem_mib=1024
-smp=2
+smp=1
+timing=""
 out=""
 native_ok=0
 shell=0
 verbose=0
 
-usage() { sed -n '6,23p' "$0" >&2; }
+usage() { awk 'NR > 1 && /^#/ { sub(/^# ?/, ""); print; next } NR > 1 { exit }' "$0" >&2; }
 need_arg() { [ $# -ge 2 ] && [ -n "$2" ] || pssm_vm_die "option $1 needs a value"; }
 is_uint() { [[ "$1" =~ ^[0-9]+$ ]]; }
 
@@ -81,6 +85,11 @@ while [ $# -gt 0 ]; do
     --out)
         need_arg "$@"
         out=$2
+        shift 2
+        ;;
+    --timing)
+        need_arg "$@"
+        timing=$2
         shift 2
         ;;
     --native-if-possible) native_ok=1 && shift ;;
@@ -117,7 +126,7 @@ else
     mkdir -p -- "$out" || pssm_vm_die "cannot create --out folder '$out'"
     out=$(cd -- "$out" && pwd -P) || pssm_vm_die "cannot enter --out folder"
 fi
-case "$out" in *[[:space:]]* | *,*) pssm_vm_die "--out path must not contain spaces or commas: '$out'" ;; esac
+case "$out" in *[[:space:]]* | *,* | *\'* | *\\*) pssm_vm_die "--out path must not contain spaces, commas, quotes or backslashes: '$out'" ;; esac
 ctl=""
 qpid=""
 relays=()
@@ -137,7 +146,7 @@ trap 'exit 143' TERM
 # otherwise existing vcan interfaces are used.
 # ---------------------------------------------------------------------------
 run_native() {
-    export PSSM_VM_OUT=$out
+    export PSSM_VM_OUT=$out PSSM_VM=0
     local setup
     # shellcheck disable=SC2016
     setup='set -e
@@ -151,7 +160,7 @@ done
 shift
 exec "$@"'
     local rc
-    if [ "$(id -u)" -eq 0 ] && command -v unshare >/dev/null 2>&1; then
+    if [ "$(id -u)" -eq 0 ] && unshare --net -- true 2>/dev/null; then
         note "native: private network namespace with $vcan vcan interface(s)"
         timeout -k 5 "$timeout_s" unshare --net -- /bin/sh -c "$setup" sh "$vcan" "$@" </dev/null
         rc=$?
@@ -167,6 +176,9 @@ exec "$@"'
         rc=$?
     fi
     [ "$rc" -eq 124 ] && pssm_vm_note "timeout after ${timeout_s} s (native)"
+    if [ -n "$timing" ]; then
+        printf 'mode=native\nhost_total_ms=%s\n' "$(($(now_ms) - t_start))" >"$timing"
+    fi
     return "$rc"
 }
 
@@ -237,6 +249,11 @@ fi
 # Modules, in load order (dependencies first, from modules.dep).
 modules_wanted="can can-raw can-bcm can-gw can-dev vcan virtio_pci 9pnet_virtio 9p"
 
+self_hash=$(cat "$0" "$here/lib.sh" | sha256sum | cut -c1-16)
+key=$(printf '%s\n' "$abi" "$kdir" "$modules_wanted" "$self_hash" | sha256sum | cut -c1-16)
+initrd_dir=$cache/initramfs
+initrd=$initrd_dir/initramfs-$abi-$key.cpio
+
 # modpath NAME -> path relative to $moddir of NAME's module file (- and _ equal)
 modpath() {
     local re=${1//[-_]/[-_]}
@@ -256,19 +273,17 @@ visit() { # $1 relative module path
     for d in $deps; do visit "$d"; done
     load_order+=("$p")
 }
-for m in $modules_wanted; do
-    p=$(modpath "$m")
-    if [ -z "$p" ]; then
-        builtin_mod "$m" && continue
-        pssm_vm_die "module $m not found in $moddir"
-    fi
-    visit "$p"
-done
-
-self_hash=$(cat "$0" "$here/lib.sh" | sha256sum | cut -c1-16)
-key=$(printf '%s\n' "$abi" "$kdir" "${load_order[@]}" "$self_hash" | sha256sum | cut -c1-16)
-initrd_dir=$cache/initramfs
-initrd=$initrd_dir/initramfs-$abi-$key.cpio
+resolve_modules() {
+    local m p
+    for m in $modules_wanted; do
+        p=$(modpath "$m")
+        if [ -z "$p" ]; then
+            builtin_mod "$m" && continue
+            pssm_vm_die "module $m not found in $moddir"
+        fi
+        visit "$p"
+    done
+}
 
 write_init() { # the guest's /init, busybox sh
     cat <<'INIT'
@@ -341,6 +356,7 @@ else
     stty -F /dev/ttyS1 raw -echo
     stty -F /dev/ttyS2 raw -echo
 fi
+cut -d' ' -f1 /proc/uptime >/ctl/done_s
 echo "$rc" >/ctl/status
 sync
 umount "$R$PSSM_OUT" 2>/dev/null
@@ -349,6 +365,7 @@ INIT
 }
 
 build_initrd() {
+    resolve_modules
     mkdir -p "$initrd_dir" || pssm_vm_die "cannot create $initrd_dir"
     local w
     w=$(mktemp -d "$initrd_dir/.build.XXXXXX") || pssm_vm_die "mktemp in $initrd_dir"
@@ -414,7 +431,7 @@ qargs=(
     -kernel "${PSSM_VM_KERNEL:-$kernel}" -initrd "$initrd"
     -append "console=ttyS0 ${PSSM_VM_APPEND:-quiet} panic=-1 mitigations=off"
     -net none
-    -virtfs "local,path=$ctl,mount_tag=ctl,security_model=none,multidevs=remap"
+    -virtfs "local,path=${ctl//,/,,},mount_tag=ctl,security_model=none,multidevs=remap"
     -virtfs "local,path=/,mount_tag=root,security_model=none,readonly=on,multidevs=remap"
     -virtfs "local,path=$out,mount_tag=out,security_model=none,multidevs=remap"
 )
@@ -475,6 +492,17 @@ t_end=$(now_ms)
 if [ -f "$ctl/vcan_up_s" ]; then
     note "guest: vcan up at $(cat "$ctl/vcan_up_s") s, ready at $(cat "$ctl/ready_s" 2>/dev/null) s of guest uptime;" \
         "host: qemu ran $((t_end - t_boot)) ms, whole $((t_end - t_start)) ms"
+fi
+if [ -n "$timing" ]; then
+    {
+        echo "mode=vm"
+        echo "guest_vcan_up_s=$(cat "$ctl/vcan_up_s" 2>/dev/null)"
+        echo "guest_ready_s=$(cat "$ctl/ready_s" 2>/dev/null)"
+        echo "guest_done_s=$(cat "$ctl/done_s" 2>/dev/null)"
+        echo "host_to_qemu_ms=$((t_boot - t_start))"
+        echo "host_qemu_ms=$((t_end - t_boot))"
+        echo "host_total_ms=$((t_end - t_start))"
+    } >"$timing"
 fi
 if [ -f "$ctl/status" ]; then
     rc=$(cat "$ctl/status")
