@@ -123,8 +123,8 @@ static void speeds_frame(uint8_t *f, uint8_t ctr, double n2_rpm)
 {
     struct pssm_can_eng_speeds_t m;
     pssm_can_eng_speeds_init(&m);
-    m.n1_rpm = pssm_can_eng_speeds_n1_rpm_encode(8000.0);
-    m.n2_rpm = pssm_can_eng_speeds_n2_rpm_encode(n2_rpm);
+    m.n1a_rpm = pssm_can_eng_speeds_n1a_rpm_encode(8000.0);
+    m.n2a_rpm = pssm_can_eng_speeds_n2a_rpm_encode(n2_rpm);
     m.e2e_counter = ctr;
     assert_int_equal(pssm_can_eng_speeds_pack(f, &m, 8), 8);
     f[0] = ref_e2e_crc(f, 8, PSSM_CAN_ENG_SPEEDS_E2E_DATA_ID);

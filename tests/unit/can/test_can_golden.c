@@ -41,13 +41,13 @@ static void test_sim_sync(void **state)
 static void test_tm_currents_signed(void **state)
 {
     (void)state;
-    /* mfmu +12.5 mA / 0.025 = 500 = 0x1F4 at bits 16..27:
-     *   byte 2 = F4, byte 3 low nibble = 1;
-     * abfcu -0.025 mA = -1 = 0xFFF (12 bits) at 28..39:
+    /* mfmu +12.5 mA / 0.01 = 1250 = 0x4E2 at bits 16..27:
+     *   byte 2 = E2, byte 3 low nibble = 4;
+     * abfcu_z0 -0.01 mA = -1 = 0xFFF (12 bits) at 28..39:
      *   byte 3 high nibble = F, byte 4 = FF;
-     * vacu -50 mA = -2000 = 4096 - 2000 = 2096 = 0x830 at 40..51:
+     * vacu -20 mA = -2000 = 4096 - 2000 = 2096 = 0x830 at 40..51:
      *   byte 5 = 30, byte 6 low nibble = 8;
-     * nacu +50 mA = 2000 = 0x7D0 at 52..63:
+     * nacu +20 mA = 2000 = 0x7D0 at 52..63:
      *   byte 6 high nibble = 0, byte 7 = 7D;
      * e2e_crc raw 0xAB in byte 0, e2e_counter 5 in byte 1 low nibble. */
     struct pssm_can_decu_tm_currents_t m = {0};
@@ -55,20 +55,20 @@ static void test_tm_currents_signed(void **state)
     m.e2e_crc = 0xAB;
     m.e2e_counter = 5;
     m.mfmu_ma = pssm_can_decu_tm_currents_mfmu_ma_encode(12.5);
-    m.abfcu_ma = pssm_can_decu_tm_currents_abfcu_ma_encode(-0.025);
-    m.vacu_ma = pssm_can_decu_tm_currents_vacu_ma_encode(-50.0);
-    m.nacu_ma = pssm_can_decu_tm_currents_nacu_ma_encode(50.0);
-    assert_int_equal(m.mfmu_ma, 500);
-    assert_int_equal(m.abfcu_ma, -1);
+    m.abfcu_z0_ma = pssm_can_decu_tm_currents_abfcu_z0_ma_encode(-0.01);
+    m.vacu_ma = pssm_can_decu_tm_currents_vacu_ma_encode(-20.0);
+    m.nacu_ma = pssm_can_decu_tm_currents_nacu_ma_encode(20.0);
+    assert_int_equal(m.mfmu_ma, 1250);
+    assert_int_equal(m.abfcu_z0_ma, -1);
     assert_int_equal(m.vacu_ma, -2000);
     assert_int_equal(m.nacu_ma, 2000);
     assert_int_equal(pssm_can_decu_tm_currents_pack(f, &m, sizeof(f)), 8);
-    ASSERT_BYTES(f, 0xAB, 0x05, 0xF4, 0xF1, 0xFF, 0x30, 0x08, 0x7D);
+    ASSERT_BYTES(f, 0xAB, 0x05, 0xE2, 0xF4, 0xFF, 0x30, 0x08, 0x7D);
     struct pssm_can_decu_tm_currents_t b;
     assert_int_equal(pssm_can_decu_tm_currents_unpack(&b, f, 8), 0);
-    assert_int_equal(b.abfcu_ma, -1);
+    assert_int_equal(b.abfcu_z0_ma, -1);
     assert_int_equal(b.vacu_ma, -2000);
-    assert_true(pssm_can_decu_tm_currents_vacu_ma_decode(b.vacu_ma) == -50.0);
+    assert_true(pssm_can_decu_tm_currents_vacu_ma_decode(b.vacu_ma) == -20.0);
 }
 
 static void test_eng_speeds(void **state)
@@ -79,8 +79,8 @@ static void test_eng_speeds(void **state)
      * ats 300 rpm = 0x012C -> bytes 6,7 = 2C 01. */
     struct pssm_can_eng_speeds_t m = {0};
     uint8_t f[8];
-    m.n1_rpm = pssm_can_eng_speeds_n1_rpm_encode(10000.0);
-    m.n2_rpm = pssm_can_eng_speeds_n2_rpm_encode(15000.5);
+    m.n1a_rpm = pssm_can_eng_speeds_n1a_rpm_encode(10000.0);
+    m.n2a_rpm = pssm_can_eng_speeds_n2a_rpm_encode(15000.5);
     m.ats_rpm = pssm_can_eng_speeds_ats_rpm_encode(300.0);
     assert_int_equal(pssm_can_eng_speeds_pack(f, &m, sizeof(f)), 8);
     ASSERT_BYTES(f, 0x00, 0x00, 0x40, 0x9C, 0x31, 0x75, 0x2C, 0x01);
