@@ -584,6 +584,23 @@ def validate(db):
                 if s.name in ("e2e_crc", "e2e_counter"):
                     err(s.line, "signal %s.%s: E2E signal in a message without PssmE2E 1"
                         % (m.name, s.name))
+    # Per-engine twins (names differing only in the engine digit 1/2, e.g.
+    # DECU1_IND / DECU2_IND, ACFT_ENG_CMD_E1 / _E2) must have identical
+    # layouts, so one firmware image can use either with the same code.
+    by_name = {m.name: m for m in db.messages}
+    for m in db.messages:
+        if "1" not in m.name:
+            continue
+        twin = by_name.get(m.name.replace("1", "2"))
+        if twin is None:
+            continue
+        la = [(s.name, s.start, s.length, s.little_endian, s.signed, s.factor, s.offset,
+               s.minimum, s.maximum, s.unit, s.choices) for s in m.signals]
+        lb = [(s.name, s.start, s.length, s.little_endian, s.signed, s.factor, s.offset,
+               s.minimum, s.maximum, s.unit, s.choices) for s in twin.signals]
+        if la != lb or m.length != twin.length:
+            err(twin.line, "message %s: layout differs from its engine twin %s"
+                % (twin.name, m.name))
     for n in db.nodes:
         rx = [m for m in db.messages if n in m.receivers()]
         if len(rx) > MAX_FILTERS:

@@ -10,7 +10,7 @@
 #   $(O)/gen/pssm_e2e.h                   E2E protection API (copy of can_dbc/pssm_e2e.h)
 # Users of pssm_can_fw must compile with -DPSSM_CAN_REAL_FLOAT (PSSM_CAN_FW_CFLAGS).
 
-CAN_DBC_FILES   := can_dbc/pssm_engine_io.dbc
+CAN_DBC_FILES   := can_dbc/pssm_aircraft.dbc can_dbc/pssm_engine_io.dbc
 CAN_DBC_STEMS   := $(patsubst pssm_%,%,$(basename $(notdir $(CAN_DBC_FILES))))
 CAN_DBC_GEN     := $(PYTHON) can_dbc/dbcgen.py
 CAN_GEN_STAMP   := $(O)/gen/.pssm_can.stamp

@@ -278,17 +278,25 @@ extern const pssm_can_test_msg_t pssm_can_test_aircraft_msgs[];
 extern const size_t pssm_can_test_aircraft_msg_count;
 #endif
 
+/* The golden fixture DBC (tests/unit/can/fixtures/golden.dbc) adds Motorola
+ * signals to the walk. */
+extern const pssm_can_test_msg_t pssm_can_test_golden_msgs[];
+extern const size_t pssm_can_test_golden_msg_count;
+
 static bus_t buses(size_t i)
 {
     bus_t b = {pssm_can_test_engine_io_msgs, pssm_can_test_engine_io_msg_count, "engine_io"};
-#ifdef PSSM_CAN_HAVE_AIRCRAFT
     if (i == 1) {
+        b.msgs = pssm_can_test_golden_msgs;
+        b.n = pssm_can_test_golden_msg_count;
+        b.bus = "golden";
+    }
+#ifdef PSSM_CAN_HAVE_AIRCRAFT
+    if (i == 2) {
         b.msgs = pssm_can_test_aircraft_msgs;
         b.n = pssm_can_test_aircraft_msg_count;
         b.bus = "aircraft";
     }
-#else
-    (void)i;
 #endif
     return b;
 }
@@ -296,9 +304,9 @@ static bus_t buses(size_t i)
 static size_t n_buses(void)
 {
 #ifdef PSSM_CAN_HAVE_AIRCRAFT
-    return 2;
+    return 3;
 #else
-    return 1;
+    return 2;
 #endif
 }
 
