@@ -87,7 +87,7 @@ static void send_tm_currents(decu_app_t *app)
     struct pssm_can_decu_tm_currents_t m;
     (void)pssm_can_decu_tm_currents_init(&m);
     m.mfmu_ma = pssm_can_decu_tm_currents_mfmu_ma_encode(app->out.mfmu_ma);
-    m.abfcu_ma = pssm_can_decu_tm_currents_abfcu_ma_encode(app->out.abfcu_ma);
+    m.abfcu_z0_ma = pssm_can_decu_tm_currents_abfcu_z0_ma_encode(app->out.abfcu_ma);
     m.vacu_ma = pssm_can_decu_tm_currents_vacu_ma_encode(app->out.vacu_ma);
     m.nacu_ma = pssm_can_decu_tm_currents_nacu_ma_encode(app->out.nacu_ma);
     send_protected(app, PSSM_CAN_DECU_TM_CURRENTS_FRAME_ID, buf,
@@ -168,8 +168,8 @@ static void on_eng_speeds(decu_app_t *app, const hal_can_frame_t *f)
         app->cnt.rx_rejected++;
         return;
     }
-    app->in.n1_rpm = pssm_can_eng_speeds_n1_rpm_decode(s.n1_rpm);
-    app->in.n2_rpm = pssm_can_eng_speeds_n2_rpm_decode(s.n2_rpm);
+    app->in.n1_rpm = pssm_can_eng_speeds_n1a_rpm_decode(s.n1a_rpm);
+    app->in.n2_rpm = pssm_can_eng_speeds_n2a_rpm_decode(s.n2a_rpm);
     app->in.ats_rpm = pssm_can_eng_speeds_ats_rpm_decode(s.ats_rpm);
 }
 

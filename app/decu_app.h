@@ -105,8 +105,8 @@ void decu_app_report(const decu_app_t *app);
 void decu_app_shutdown(decu_app_t *app);
 
 /* Foundation speed loop (exposed for tests): torque-motor current for an
- * HP spool speed, mA, saturated at +/-DECU_TM_MAX_MA. */
-#define DECU_TM_MAX_MA           50.0f
+ * HP spool speed, mA, saturated at +/-DECU_TM_MAX_MA (the DBC range of the currents). */
+#define DECU_TM_MAX_MA           20.0f
 #define DECU_FOUNDATION_N2_REF   15000.0f /* rpm */
 #define DECU_FOUNDATION_K_MA_RPM 0.002f   /* mA per rpm of speed error */
 float decu_foundation_mfmu_ma(float n2_error_rpm);

@@ -29,7 +29,7 @@
  * so the rig checks the box rather than sharing its code. */
 #define RIG_DECU_N2_REF_RPM   15000.0
 #define RIG_DECU_K_MA_PER_RPM 0.002
-#define RIG_DECU_TM_MAX_MA    50.0
+#define RIG_DECU_TM_MAX_MA    20.0
 
 typedef struct {
     rig_bus_t bus;
@@ -107,11 +107,11 @@ static int send_frame_inputs(rig_engine_t *e, uint64_t k)
     struct pssm_can_eng_speeds_t s;
     (void)pssm_can_eng_speeds_init(&s);
     const double n2 = test_n2_rpm(k);
-    s.n1_rpm = pssm_can_eng_speeds_n1_rpm_encode(0.62 * n2);
-    s.n2_rpm = pssm_can_eng_speeds_n2_rpm_encode(n2);
+    s.n1a_rpm = pssm_can_eng_speeds_n1a_rpm_encode(0.62 * n2);
+    s.n2a_rpm = pssm_can_eng_speeds_n2a_rpm_encode(n2);
     s.ats_rpm = 0u;
     /* The DECU sees the quantised value: check against that. */
-    e->n2_sent_rpm[k & 1u] = pssm_can_eng_speeds_n2_rpm_decode(s.n2_rpm);
+    e->n2_sent_rpm[k & 1u] = pssm_can_eng_speeds_n2a_rpm_decode(s.n2a_rpm);
     if (send_msg(e, PSSM_CAN_ENG_SPEEDS_FRAME_ID, buf,
                  pssm_can_eng_speeds_pack(buf, &s, sizeof buf), &e->e2e_speeds,
                  PSSM_CAN_ENG_SPEEDS_E2E_DATA_ID) != 0) {
@@ -186,7 +186,7 @@ static void handle_rx(rig_t *rig, rig_engine_t *e, const hal_can_frame_t *f, uin
             const double got = e->last_mfmu_ma;
             const double want = expected_mfmu_ma(e, k);
             /* The DECU computes in float: allow one LSB of the signal. */
-            if (fabs(got - want) > 0.0251) {
+            if (fabs(got - want) > 0.0101) {
                 if (e->tm_mismatch < 5u) {
                     fprintf(stderr, "rig: frame %llu: mfmu current %.3f mA, expected %.3f\n",
                             (unsigned long long)k, got, want);

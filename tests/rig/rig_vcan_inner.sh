@@ -4,9 +4,6 @@ set -u
 OUT=$PSSM_VM_OUT
 BIN=$PSSM_BUILD/x86_box/bin
 echo "${PSSM_VM:+vm}${PSSM_VM:-native}" >"$OUT/mode"
-PSSM_CAN_IFACE=vcan2 PSSM_CAN_IFACE2=vcan2 CMOCKA_MESSAGE_OUTPUT=stdout \
-    "$PSSM_BUILD/host/tests/test_hal_can_socketcan" >"$OUT/contract.log" 2>&1
-crc=$?
 candump -L vcan0 vcan1 >"$OUT/candump.log" &
 CD=$!
 sleep 0.3
@@ -23,5 +20,4 @@ wait $D2 || rc=1
 sleep 0.5
 kill -INT $CD
 wait $CD
-[ "$crc" -eq 0 ] || { echo "socketcan contract suite failed"; rc=1; }
 exit $rc

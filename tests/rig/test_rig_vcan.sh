@@ -3,7 +3,7 @@
 # rig as separate processes on vcan0/vcan1, 20,000 lockstep minor frames per
 # engine, with can-utils `candump -L` capturing both buses.  Runs natively
 # where the kernel has vcan, else inside the VM (tests/vm/run-in-vm.sh).
-# Also runs the HAL CAN contract suite against the SocketCAN backend there.
+# (The HAL contract suite on SocketCAN is tests/unit/hal/test_hal_socketcan_vm.sh.)
 # Checks: the rig saw every answer in time with the right content, the
 # candump log holds 20,000 SYNC/ACK pairs per bus in order, and candump's log
 # and the rig's own log hold the same frames.
@@ -21,19 +21,16 @@ OUT=$BUILD/artifacts/rig_vcan
 rm -rf "$OUT"
 mkdir -p "$OUT"
 t0=$(date +%s%3N)
-"$ROOT/tests/vm/run-in-vm.sh" --native-if-possible --vcan 3 --timeout 900 --out "$OUT" -- \
+"$ROOT/tests/vm/run-in-vm.sh" --native-if-possible --vcan 2 --timeout 900 --out "$OUT" -- \
     "$ROOT/tests/rig/rig_vcan_inner.sh"
 rc=$?
 t1=$(date +%s%3N)
 echo "inner run exit $rc in $((t1 - t0)) ms ($(cat "$OUT/mode" 2>/dev/null || echo '?'))"
-for f in contract.log rig.txt decu1.txt decu2.txt; do
+for f in rig.txt decu1.txt decu2.txt; do
     [ -f "$OUT/$f" ] && { echo "--- $f"; tail -6 "$OUT/$f"; }
 done
 [ "$rc" -eq 0 ] || { echo "FAIL: inner run"; exit 1; }
 set -e
-# Every contract test but the one for kernels without CAN ran and passed.
-grep -q '^\[  PASSED  \] 11 test(s)' "$OUT/contract.log"
-! grep -q 'FAILED' "$OUT/contract.log"
 grep -q "engine 1 (vcan0): acks $FRAMES lost 0 late 0 wrong 0; tm frames $FRAMES mismatches 0; rejected 0" "$OUT/rig.txt"
 grep -q "engine 2 (vcan1): acks $FRAMES lost 0 late 0 wrong 0; tm frames $FRAMES mismatches 0; rejected 0" "$OUT/rig.txt"
 /usr/bin/python3 "$ROOT/tests/rig/check_canlog.py" --frames "$FRAMES" --iface vcan0 --iface vcan1 \

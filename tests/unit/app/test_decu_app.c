@@ -42,20 +42,20 @@ static void test_lockstep_data_path(void **state)
 
     /* Even frame: the 70 Hz law takes this frame's N2. */
     frame(&rig, 0u, 12000.0f, false, PSSM_CAN_SIM_SYNC_SIM_MODE_RUN_CHOICE);
-    assert_float_equal(rig.mfmu_ma, law(12000.0f), 0.026);
-    assert_float_equal(rig.mfmu_ma, 6.0, 0.026);
+    assert_float_equal(rig.mfmu_ma, law(12000.0f), 0.011);
+    assert_float_equal(rig.mfmu_ma, 6.0, 0.011);
     /* Odd frame: the 70 Hz law does not run, the current holds. */
     frame(&rig, 1u, 14000.0f, false, PSSM_CAN_SIM_SYNC_SIM_MODE_RUN_CHOICE);
-    assert_float_equal(rig.mfmu_ma, 6.0, 0.026);
+    assert_float_equal(rig.mfmu_ma, 6.0, 0.011);
     frame(&rig, 2u, 14000.0f, false, PSSM_CAN_SIM_SYNC_SIM_MODE_RUN_CHOICE);
-    assert_float_equal(rig.mfmu_ma, 2.0, 0.026);
-    /* Saturation at +/-50 mA. */
+    assert_float_equal(rig.mfmu_ma, 2.0, 0.011);
+    /* Saturation at +/-20 mA. */
     frame(&rig, 3u, 0.0f, false, PSSM_CAN_SIM_SYNC_SIM_MODE_RUN_CHOICE);
     frame(&rig, 4u, 0.0f, false, PSSM_CAN_SIM_SYNC_SIM_MODE_RUN_CHOICE);
-    assert_float_equal(rig.mfmu_ma, 30.0, 0.026);
+    assert_float_equal(rig.mfmu_ma, 20.0, 0.011); /* saturated */
     frame(&rig, 5u, 24000.0f, false, PSSM_CAN_SIM_SYNC_SIM_MODE_RUN_CHOICE);
     frame(&rig, 6u, 24000.0f, false, PSSM_CAN_SIM_SYNC_SIM_MODE_RUN_CHOICE);
-    assert_float_equal(rig.mfmu_ma, -18.0, 0.026);
+    assert_float_equal(rig.mfmu_ma, -18.0, 0.011);
     assert_int_equal(g_app.cnt.sync_gaps, 0);
     assert_int_equal(g_app.cnt.rx_rejected, 0);
     assert_int_equal(g_app.exec.frames_run, 7);
@@ -80,7 +80,7 @@ static void test_e2e_rejection_and_stale(void **state)
     for (; k < 4u; k++) {
         frame(&rig, k, 12000.0f, false, PSSM_CAN_SIM_SYNC_SIM_MODE_RUN_CHOICE);
     }
-    assert_float_equal(rig.mfmu_ma, 6.0, 0.026);
+    assert_float_equal(rig.mfmu_ma, 6.0, 0.011);
     /* Corrupted CRCs: every frame rejected; the last good value is held
      * until the message goes stale, then the current goes to null. */
     uint32_t zero_at = 0u;
@@ -98,7 +98,7 @@ static void test_e2e_rejection_and_stale(void **state)
     for (uint32_t i = 0u; i < 4u; i++, k++) {
         frame(&rig, k, 10000.0f, false, PSSM_CAN_SIM_SYNC_SIM_MODE_RUN_CHOICE);
     }
-    assert_float_equal(rig.mfmu_ma, 10.0, 0.026);
+    assert_float_equal(rig.mfmu_ma, 10.0, 0.011);
     decu_app_shutdown(&g_app);
     test_rig_close(&rig);
 }
@@ -113,17 +113,17 @@ static void test_freeze_and_reset(void **state)
     assert_int_equal(decu_app_init(&g_app, &cfg), DECU_APP_OK);
     frame(&rig, 0u, 12000.0f, false, PSSM_CAN_SIM_SYNC_SIM_MODE_RUN_CHOICE);
     frame(&rig, 1u, 12000.0f, false, PSSM_CAN_SIM_SYNC_SIM_MODE_RUN_CHOICE);
-    assert_float_equal(rig.mfmu_ma, 6.0, 0.026);
+    assert_float_equal(rig.mfmu_ma, 6.0, 0.011);
     /* Total freeze: inputs change, internal states hold. */
     frame(&rig, 2u, 5000.0f, false, PSSM_CAN_SIM_SYNC_SIM_MODE_TOTAL_FREEZE_CHOICE);
     assert_int_equal(rig.ack_mode, PSSM_CAN_SIM_SYNC_SIM_MODE_TOTAL_FREEZE_CHOICE);
     frame(&rig, 3u, 5000.0f, false, PSSM_CAN_SIM_SYNC_SIM_MODE_TOTAL_FREEZE_CHOICE);
     frame(&rig, 4u, 5000.0f, false, PSSM_CAN_SIM_SYNC_SIM_MODE_TOTAL_FREEZE_CHOICE);
-    assert_float_equal(rig.mfmu_ma, 6.0, 0.026);
+    assert_float_equal(rig.mfmu_ma, 6.0, 0.011);
     /* Run again: the law takes the new input. */
     frame(&rig, 5u, 5000.0f, false, PSSM_CAN_SIM_SYNC_SIM_MODE_RUN_CHOICE);
     frame(&rig, 6u, 5000.0f, false, PSSM_CAN_SIM_SYNC_SIM_MODE_RUN_CHOICE);
-    assert_float_equal(rig.mfmu_ma, 20.0, 0.026);
+    assert_float_equal(rig.mfmu_ma, 20.0, 0.011);
     /* Reset clears internal state once per reset command. */
     frame(&rig, 7u, 5000.0f, false, PSSM_CAN_SIM_SYNC_SIM_MODE_RESET_CHOICE);
     frame(&rig, 8u, 5000.0f, false, PSSM_CAN_SIM_SYNC_SIM_MODE_RESET_CHOICE);
