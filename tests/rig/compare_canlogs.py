@@ -1,29 +1,38 @@
 #!/usr/bin/env python3
 """Compare two candump-format logs of the same run: the same frames (iface,
-ID, data) the same number of times, in the same order per interface and
-direction-independent ID (timestamps differ: one is the kernel's receive
-time of candump's socket, the other the rig's)."""
+ID, data) the same number of times, in the same order per interface and ID.
+Timestamps differ (one is the kernel's receive time of candump's socket, the
+other the rig's), so they are used only to cut the first log to the time
+span of the second (+/- 5 ms): candump runs before and after the rig and
+sees the DECU's announcements then."""
 import collections
 import re
 import sys
 
-LINE = re.compile(r'^\(\d{10}\.\d{6}\) (\S+) (\S+#\S*)$')
+LINE = re.compile(r'^\((\d{10}\.\d{6})\) (\S+) (\S+#\S*)$')
+MARGIN_S = 0.005
 
 
-def load(path):
+def load(path, span=None):
     per = collections.defaultdict(list)
+    t_min, t_max = None, None
     with open(path) as f:
         for lineno, line in enumerate(f, 1):
             m = LINE.match(line.rstrip('\n'))
             if not m:
                 sys.exit(f'{path}:{lineno}: not a candump line')
-            iface, frame = m.group(1), m.group(2)
+            t, iface, frame = float(m.group(1)), m.group(2), m.group(3)
+            if span is not None and not (span[0] - MARGIN_S <= t <= span[1] + MARGIN_S):
+                continue
+            t_min = t if t_min is None else min(t_min, t)
+            t_max = t if t_max is None else max(t_max, t)
             per[(iface, frame.split('#')[0])].append(frame)
-    return per
+    return per, (t_min, t_max)
 
 
 def main():
-    a, b = load(sys.argv[1]), load(sys.argv[2])
+    b, span = load(sys.argv[2])
+    a, _ = load(sys.argv[1], span)
     bad = 0
     for key in sorted(set(a) | set(b)):
         if a.get(key, []) != b.get(key, []):

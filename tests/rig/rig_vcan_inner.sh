@@ -4,7 +4,9 @@ set -u
 OUT=$PSSM_VM_OUT
 BIN=$PSSM_BUILD/x86_box/bin
 echo "${PSSM_VM:+vm}${PSSM_VM:-native}" >"$OUT/mode"
-candump -L vcan0 vcan1 >"$OUT/candump.log" &
+# A large socket buffer so candump never drops under emulation; -d reports
+# any drop in the log itself (and the log check then fails).
+candump -L -d -r 67108864 vcan0 vcan1 >"$OUT/candump.log" &
 CD=$!
 sleep 0.3
 "$BIN/decu" --engine-bus vcan0 --engine 1 --sync-timeout 100 >"$OUT/decu1.txt" 2>&1 &
@@ -17,7 +19,15 @@ rc=0
 kill -TERM $D1 $D2
 wait $D1 || rc=1
 wait $D2 || rc=1
-sleep 0.5
+# Let candump catch up with its socket buffer: stop it once its log has not
+# grown for a second (bounded at 120 s).
+prev=-1
+for _ in $(seq 120); do
+    n=$(wc -c <"$OUT/candump.log")
+    [ "$n" -eq "$prev" ] && break
+    prev=$n
+    sleep 1
+done
 kill -INT $CD
 wait $CD
 exit $rc
