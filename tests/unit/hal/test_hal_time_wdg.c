@@ -78,7 +78,7 @@ static void test_sleep_until_absolute(void **state)
             late[j - 1u] = tmp;
         }
     }
-    assert_true(late[20] < 5u * MS);
+    assert_true(late[20] < 20u * MS); /* a minor frame is 7.1 ms */
     /* The last deadline was met within a second even with stalls: no drift
      * accumulates over the 40 periods. */
     assert_true(hal_time_mono_ns() - (t0 + 40u * HAL_NS_PER_S / 140u) < 1000u * MS);
