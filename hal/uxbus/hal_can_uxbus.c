@@ -239,12 +239,12 @@ static void hal_ux_hello(hal_ux_port_t *p, uint32_t idx, const hal_uxbus_hello_t
         return;
     }
     p->in_slot[idx] = h->slot;
-    if (h->type == HAL_UXBUS_HELLO_JOIN) {
+    /* JOIN: (re)connect, the old link may lead to a dead owner of that slot.
+     * REPLY: connect only when missing, so that hellos never ping-pong. */
+    int join = (h->type == HAL_UXBUS_HELLO_JOIN);
+    int reply_missing = (h->type == HAL_UXBUS_HELLO_REPLY && p->out_fd[h->slot] < 0);
+    if (join || reply_missing) {
         hal_ux_connect(p, h->slot, HAL_UXBUS_HELLO_REPLY);
-    } else if (h->type == HAL_UXBUS_HELLO_REPLY && p->out_fd[h->slot] < 0) {
-        hal_ux_connect(p, h->slot, HAL_UXBUS_HELLO_REPLY);
-    } else {
-        /* already connected */
     }
 }
 
