@@ -374,6 +374,69 @@ static void test_peer_dies_and_slot_is_reused(void **state)
     assert_int_equal(hal_can_send(b, &f), HAL_OK); /* nobody left: fine */
 }
 
+/* Child K of N: wait at the barrier, join, then for 1.5 s announce itself
+ * every 10 ms and listen.  Exit 0 when it heard every other child. */
+static int join_child(uint32_t k, uint32_t n, int barrier_fd)
+{
+    char go;
+    if (read(barrier_fd, &go, 1) != 1) {
+        return 30;
+    }
+    hal_can_bus_t b;
+    if (hal_can_open(bus_name, &b) != HAL_OK || hal_can_start(b) != HAL_OK) {
+        return 31;
+    }
+    uint32_t heard = 0u;
+    uint64_t t_end = hal_time_mono_ns() + 1500u * MS;
+    while (hal_time_mono_ns() < t_end) {
+        hal_can_frame_t f = frame(0x10u + k, k);
+        if (hal_can_send(b, &f) != HAL_OK) {
+            return 32;
+        }
+        uint64_t t_next = hal_time_mono_ns() + 10u * MS;
+        for (uint64_t now = hal_time_mono_ns(); now < t_next; now = hal_time_mono_ns()) {
+            if (hal_can_wait(b, t_next - now) != HAL_OK) {
+                break;
+            }
+            while (hal_can_recv(b, &f) == HAL_OK) {
+                if (f.id >= 0x10u && f.id < 0x10u + n && f.id != 0x10u + k) {
+                    heard |= 1u << (f.id - 0x10u);
+                }
+            }
+        }
+    }
+    uint32_t want = ((1u << n) - 1u) & ~(1u << k);
+    return (heard == want) ? 0 : 33;
+}
+
+static void test_simultaneous_join(void **state)
+{
+    (void)state;
+    /* Members that start at the same moment must all find each other. */
+    enum { N_CHILD = 4 };
+    for (int round = 0; round < 3; round++) {
+        setup_name(NULL);
+        int pfd[2];
+        assert_int_equal(pipe(pfd), 0);
+        pid_t pids[N_CHILD];
+        for (uint32_t k = 0u; k < N_CHILD; k++) {
+            pids[k] = fork();
+            assert_true(pids[k] >= 0);
+            if (pids[k] == 0) {
+                (void)close(pfd[1]);
+                _exit(join_child(k, N_CHILD, pfd[0]));
+            }
+        }
+        (void)close(pfd[0]);
+        const char go[N_CHILD] = {'g', 'g', 'g', 'g'};
+        assert_int_equal(write(pfd[1], go, sizeof(go)), (ssize_t)sizeof(go));
+        (void)close(pfd[1]);
+        for (uint32_t k = 0u; k < N_CHILD; k++) {
+            assert_int_equal(wait_child(pids[k], 10000u * MS), 0);
+        }
+    }
+}
+
 static void test_slots_full(void **state)
 {
     (void)state;
@@ -435,6 +498,7 @@ int main(void)
         cmocka_unit_test_setup_teardown(test_two_process_ping_pong, setup_name, close_all),
         cmocka_unit_test_setup_teardown(test_wire_format, setup_name, close_all),
         cmocka_unit_test_setup_teardown(test_peer_dies_and_slot_is_reused, setup_name, close_all),
+        cmocka_unit_test_setup_teardown(test_simultaneous_join, setup_name, close_all),
         cmocka_unit_test_setup_teardown(test_slots_full, setup_name, close_all),
         cmocka_unit_test_setup_teardown(test_namespace_isolation, setup_name, close_all),
     };
