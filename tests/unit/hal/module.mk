@@ -16,3 +16,4 @@ $(eval $(call unit_test,test_hal_uxbus,$(HAL_UT_DIR)/test_hal_uxbus.c,hal_uxbus)
 $(eval $(call unit_test,test_hal_time_wdg,$(HAL_UT_DIR)/test_hal_time_wdg.c,hal_loopback))
 $(call objs,$(HAL_UT_DIR)/test_hal_uxbus.c $(HAL_UT_DIR)/test_hal_time_wdg.c): EXTRA_CFLAGS := $(HAL_TEST_CFLAGS)
 SCRIPT_TESTS += tests/unit/hal/test_hal_socketcan_vm.sh
+SCRIPT_TESTS += tests/unit/hal/test_hal_uxbus_static.sh
