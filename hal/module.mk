@@ -21,10 +21,11 @@ $(eval $(call program,hal_selftest,hal/tools/hal_selftest.c,$(HAL_LIB),,$(HAL_ST
 $(call objs,hal/tools/hal_selftest.c): EXTRA_CFLAGS := $(HAL_CFLAGS)
 
 # hal_bench: one source, one program per backend it measures.
-HAL_BENCH_BACKENDS := uxbus loopback
+HAL_BENCH_BACKENDS := uxbus loopback socketcan
 $(foreach b,$(HAL_BENCH_BACKENDS),$(eval $(call program,hal_bench_$(b),hal/tools/bench_$(b).c,hal_$(b))))
 $(foreach b,$(HAL_BENCH_BACKENDS),$(O)/obj/hal/tools/bench_$(b).o): $(O)/obj/hal/tools/bench_%.o: hal/tools/hal_bench.c | $(GEN_HEADERS)
 	@mkdir -p $(@D)
 	@echo "  CC      $< ($*)"
 	$(Q)$(CC) $(CFLAGS_COMMON) $(CFLAGS_FW) $(HAL_CFLAGS) -DHAL_BENCH_$(shell echo $* | tr a-z A-Z) -c -o $@ $<
+# (hal_bench_socketcan needs vcan: run it in the VM, see docs/hal.md.)
 BENCHES += $(O)/bin/hal_bench_uxbus $(O)/bin/hal_bench_loopback

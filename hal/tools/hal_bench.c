@@ -1,9 +1,10 @@
 /* hal_bench: CAN HAL costs, printed as a Markdown section.  One source,
  * built once per backend (HAL_BENCH_UXBUS / HAL_BENCH_LOOPBACK).
  *
- * uxbus:    round trips between two processes (fork): send a frame, the
- *           echo process answers, wait for the answer; then a windowed
- *           stream (32 frames in flight) for throughput.
+ * uxbus, socketcan: round trips between two processes (fork): send a
+ *           frame, the echo process answers, wait for the answer; then a
+ *           windowed stream (32 frames in flight) for throughput.  socketcan
+ *           uses $PSSM_CAN_IFACE (default vcan0).
  * loopback: send + poll + recv between two handles in one process, one
  *           frame at a time and in batches.
  *
@@ -44,7 +45,7 @@ static int die(const char *what, hal_status_t st)
     return 2;
 }
 
-#if defined(HAL_BENCH_UXBUS)
+#if defined(HAL_BENCH_UXBUS) || defined(HAL_BENCH_SOCKETCAN)
 static uint32_t rt_ns[MAX_RT];
 
 static int cmp_u32(const void *a, const void *b)
@@ -107,7 +108,14 @@ static int await_pong(hal_can_bus_t b, hal_can_frame_t *f)
 static int bench(uint32_t n_rt)
 {
     char name[32];
+#if defined(HAL_BENCH_SOCKETCAN)
+    const char *iface = getenv("PSSM_CAN_IFACE");
+    (void)snprintf(name, sizeof(name), "%s", (iface != NULL && iface[0] != '\0') ? iface : "vcan0");
+    const char *backend = "socketcan";
+#else
     (void)snprintf(name, sizeof(name), "bench%u", (unsigned)getpid());
+    const char *backend = "uxbus";
+#endif
     hal_can_bus_t b;
     hal_status_t st = hal_can_open(name, &b);
     if (st != HAL_OK || (st = hal_can_start(b)) != HAL_OK) {
@@ -185,7 +193,8 @@ static int bench(uint32_t n_rt)
     (void)waitpid(pid, &status, 0);
 
     qsort(rt_ns, n_rt, sizeof(rt_ns[0]), cmp_u32);
-    (void)printf("### HAL CAN: uxbus between two processes (hal_bench, board %s)\n\n", BOARD_NAME);
+    (void)printf("### HAL CAN: %s between two processes (hal_bench, bus %s, board %s)\n\n", backend,
+                 name, BOARD_NAME);
     (void)printf("| measure | value |\n| --- | --- |\n");
     (void)printf("| round trips (send, echo, receive) | %" PRIu32 " |\n", n_rt);
     (void)printf("| round trips per second | %.0f |\n", (double)n_rt * 1e9 / (double)t_rt);
@@ -273,7 +282,7 @@ static int bench(uint32_t n_rt)
     return 0;
 }
 #else
-#error "define HAL_BENCH_UXBUS or HAL_BENCH_LOOPBACK"
+#error "define HAL_BENCH_UXBUS, HAL_BENCH_SOCKETCAN or HAL_BENCH_LOOPBACK"
 #endif
 
 int main(int argc, char **argv)
