@@ -89,6 +89,7 @@ static void test_sleep_until_absolute(void **state)
     assert_true(hal_time_mono_ns() - t < 20u * MS);
 }
 
+#if defined(BOARD_HOST) && BOARD_HOST
 static void test_manual_clock(void **state)
 {
     (void)state;
@@ -112,6 +113,8 @@ static void test_manual_clock(void **state)
     uint64_t t = hal_time_mono_ns();
     assert_true(t >= t_os && t - t_os < 1000u * MS); /* the 7 s of frames took no real time */
 }
+
+#endif
 
 static void test_wdg_args(void **state)
 {
@@ -201,7 +204,9 @@ int main(void)
         cmocka_unit_test(test_mono_never_goes_back),
         cmocka_unit_test(test_real_clock_is_epoch),
         cmocka_unit_test(test_sleep_until_absolute),
+#if defined(BOARD_HOST) && BOARD_HOST
         cmocka_unit_test(test_manual_clock),
+#endif
         cmocka_unit_test(test_wdg_args),
         cmocka_unit_test(test_wdg_expires_without_kick),
         cmocka_unit_test(test_wdg_kicked_survives),
