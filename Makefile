@@ -38,8 +38,16 @@ WARN     := -Wall -Wextra -Werror -Wshadow -Wstrict-prototypes -Wmissing-prototy
 OPT      ?= -O2
 CFLAGS_COMMON := $(CSTD) $(WARN) $(OPT) -g -fno-common -MMD -MP -Ihal/include -I$(O)/gen
 # Firmware (app/, hal/, generated CAN code): stricter, stack usage recorded.
-CFLAGS_FW := -Wconversion -Wsign-conversion -Wdouble-promotion -Wswitch-enum -fstack-usage
+# -fcallgraph-info=su writes the per-object call graph (.ci) beside the .su
+# files; make check bounds the worst call path from both (tests/gates).
+CFLAGS_FW := -Wconversion -Wsign-conversion -Wdouble-promotion -Wswitch-enum -fstack-usage \
+             -fcallgraph-info=su
 LDFLAGS_COMMON :=
+# Extra flags for special builds (make coverage: --coverage), from the command line.
+CFLAGS_EXTRA  ?=
+LDFLAGS_EXTRA ?=
+CFLAGS_COMMON  += $(CFLAGS_EXTRA)
+LDFLAGS_COMMON += $(LDFLAGS_EXTRA)
 ifeq ($(SAN),1)
 CFLAGS_COMMON  += -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
 LDFLAGS_COMMON += -fsanitize=address,undefined
