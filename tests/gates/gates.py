@@ -1,0 +1,867 @@
+#!/usr/bin/python3
+"""PSSM quality gates: `make check`, `make format`, `make coverage`.
+
+Run from the top of a PSSM tree (the Makefile does):
+
+    gates.py check            every gate below, one summary line each
+    gates.py format           clang-format -i every tracked C file
+    gates.py format-check     clang-format 14 check
+    gates.py build            build every board (host: all + unit-test)
+    gates.py cppcheck         plain cppcheck warnings/style on all project C
+    gates.py misra            cppcheck MISRA C:2012 addon on app/ and hal/
+    gates.py tidy             clang-tidy, curated checks (tests/gates/clang-tidy.yaml)
+    gates.py analyzer         gcc -fanalyzer -Werror on firmware sources
+    gates.py stack            worst call path stack against BOARD_STACK_BUDGET_BYTES
+    gates.py borders          architecture borders (includes, allocator, image symbols,
+                              payload bytes, external symbol prefixes)
+    gates.py coverage         --coverage build, unit (+ rig) tests, gcovr branch coverage
+
+The gates discover files (git ls-files, the compile commands that make would
+run), so new parts are checked as they land.  Files under
+tests/gates/fixtures/ (planted violations) are never checked.  Every finding
+is printed as "file:line: gate: message"; a gate that fails ends with
+"FAIL <gate>: ...".  Python standard library only.
+"""
+
+import concurrent.futures
+import fnmatch
+import json
+import os
+import re
+import shlex
+import shutil
+import subprocess
+import sys
+import tempfile
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.getcwd()
+BUILD = os.environ.get("BUILD", "build")
+JOBS = int(os.environ.get("JOBS", "2"))
+CC = os.environ.get("CC", "gcc")
+CLANG_FORMAT = os.environ.get("CLANG_FORMAT", "clang-format")
+CLANG_TIDY = os.environ.get("CLANG_TIDY", "clang-tidy")
+CPPCHECK = os.environ.get("CPPCHECK", "cppcheck")
+EXCLUDE = ("tests/gates/fixtures/",)
+CHECK_DIR = os.path.join(BUILD, "check")
+
+# Firmware = the DECU image's sources: app/, hal/ and the generated CAN code.
+GEN_RE = re.compile(r"(^|/)gen/")
+
+
+def is_gen(path):
+    return path.startswith(BUILD + "/") and GEN_RE.search(path) is not None
+
+
+def is_fw(path):
+    return path.startswith("app/") or path.startswith("hal/") or is_gen(path)
+
+
+def excluded(path):
+    return any(path.startswith(e) for e in EXCLUDE)
+
+
+def say(msg=""):
+    print(msg, flush=True)
+
+
+def run(cmd, **kw):
+    kw.setdefault("stdout", subprocess.PIPE)
+    kw.setdefault("stderr", subprocess.STDOUT)
+    kw.setdefault("universal_newlines", True)
+    return subprocess.run(cmd, cwd=ROOT, **kw)
+
+
+def rel(path):
+    p = os.path.normpath(path)
+    if os.path.isabs(p):
+        r = os.path.relpath(p, ROOT)
+        if not r.startswith(".."):
+            return r
+    return p
+
+
+# ---------------------------------------------------------------------------
+# Discovery
+# ---------------------------------------------------------------------------
+def tracked_c():
+    """Tracked C sources and headers (git ls-files; a walk outside git)."""
+    files = []
+    r = run(["git", "ls-files", "-z", "--", "*.c", "*.h"], stderr=subprocess.DEVNULL)
+    if r.returncode == 0:
+        files = [f for f in r.stdout.split("\0") if f]
+    else:
+        for d, subdirs, names in os.walk(ROOT):
+            rd = os.path.relpath(d, ROOT)
+            subdirs[:] = [s for s in subdirs if not s.startswith(".")
+                          and os.path.join(rd, s) not in (BUILD, "out", "./" + BUILD)]
+            for n in names:
+                if n.endswith((".c", ".h")):
+                    files.append(os.path.normpath(os.path.join(rd, n)))
+    return sorted(f for f in files if not excluded(f) and os.path.isfile(os.path.join(ROOT, f)))
+
+
+def boards():
+    d = os.path.join(ROOT, "boards")
+    return sorted(b for b in os.listdir(d) if os.path.isfile(os.path.join(d, b, "board.mk")))
+
+
+def board_targets(board):
+    return ["all", "unit-test"] if board == "host" else ["all"]
+
+
+def make_var(board, var):
+    r = run(["make", "-s", "BOARD=" + board, "BUILD=" + BUILD, "print-" + var],
+            stderr=subprocess.DEVNULL)
+    return r.stdout.strip()
+
+
+def board_out(board):
+    return os.path.join(BUILD, board)
+
+
+def compile_commands():
+    """The compile commands make would run for every board (make -nB), one
+    entry per source file (first board wins: the image boards come first)."""
+    order = [b for b in boards() if b != "host"] + (["host"] if "host" in boards() else [])
+    seen = {}
+    for b in order:
+        r = run(["make", "-nB", "BOARD=" + b, "BUILD=" + BUILD] + board_targets(b),
+                stderr=subprocess.DEVNULL)
+        for line in r.stdout.splitlines():
+            line = line.strip()
+            if not line.startswith(CC + " ") or " -c " not in line:
+                continue
+            try:
+                argv = shlex.split(line)
+            except ValueError:
+                continue
+            srcs = [a for a in argv if a.endswith(".c")]
+            if not srcs or "-o" not in argv:
+                continue
+            src = rel(srcs[-1])
+            if src in seen or excluded(src):
+                continue
+            seen[src] = {"directory": ROOT, "file": src, "arguments": argv,
+                         "output": argv[argv.index("-o") + 1], "board": b}
+    return [seen[k] for k in sorted(seen)]
+
+
+def write_db(entries, path, transform=None):
+    os.makedirs(os.path.dirname(path), exist_ok=True)
+    out = []
+    for e in entries:
+        args = transform(e["arguments"]) if transform else e["arguments"]
+        out.append({"directory": e["directory"], "file": e["file"], "arguments": args})
+    with open(path, "w") as f:
+        json.dump(out, f, indent=1)
+    return path
+
+
+def read_table(name, ncols):
+    """A machine-readable list in tests/gates/: '#' comments, NCOLS
+    whitespace-separated fields, then a reason (required)."""
+    rows = []
+    path = os.path.join(HERE, name)
+    with open(path) as f:
+        for n, line in enumerate(f, 1):
+            line = line.strip()
+            if not line or line.startswith("#"):
+                continue
+            parts = line.split(None, ncols)
+            if len(parts) < ncols + 1 or not parts[ncols].strip():
+                raise SystemExit("%s:%d: needs %d fields and a reason" % (rel(path), n, ncols))
+            rows.append(parts[:ncols] + [parts[ncols].strip(), n])
+    return rows
+
+
+def globs_match(globs, path):
+    return any(fnmatch.fnmatch(path, g) for g in globs.split(","))
+
+
+# ---------------------------------------------------------------------------
+# Gates. Each returns a list of finding strings (empty = pass) and may print.
+# ---------------------------------------------------------------------------
+def gate_format_check():
+    files = [f for f in tracked_c()]
+    if not files:
+        return []
+    r = run([CLANG_FORMAT, "--version"])
+    if " 14." not in r.stdout:
+        say("format: warning: the style is pinned for clang-format 14, found: " + r.stdout.strip())
+    r = run([CLANG_FORMAT, "--dry-run", "--Werror", "--style=file"] + files)
+    bad = {}
+    for line in r.stdout.splitlines():
+        m = re.match(r"^(.+?):(\d+):\d+: (?:error|warning): code should be clang-formatted", line)
+        if m:
+            bad.setdefault(rel(m.group(1)), m.group(2))
+    if r.returncode != 0 and not bad:
+        return ["format: clang-format failed: " + r.stdout.strip()[:500]]
+    return ["%s:%s: format: not clang-formatted (run `make format`)" % (f, l)
+            for f, l in sorted(bad.items())]
+
+
+def cmd_format():
+    files = tracked_c()
+    r = run([CLANG_FORMAT, "-i", "--style=file"] + files)
+    sys.stdout.write(r.stdout)
+    say("format: %d files formatted with %s" % (len(files), CLANG_FORMAT))
+    return r.returncode
+
+
+def gate_build():
+    os.makedirs(CHECK_DIR, exist_ok=True)
+    found = []
+    for b in boards():
+        cmd = ["make", "-j%d" % JOBS, "BOARD=" + b, "BUILD=" + BUILD] + board_targets(b)
+        r = run(cmd)
+        log = os.path.join(CHECK_DIR, "make-%s.log" % b)
+        with open(log, "w") as f:
+            f.write(r.stdout)
+        if r.returncode != 0:
+            say("\n".join(r.stdout.splitlines()[-30:]))
+            found.append("build: `%s` failed (log %s)" % (" ".join(cmd), log))
+    return found
+
+
+TEMPLATE = "{file}:{line}:{column}: {severity}: {id}: {message}"
+CPPCHECK_RE = re.compile(r"^(.+?):(\d+):(\d+): (\w+): ([\w.\-]+): (.*)$")
+
+
+def cppcheck(entries, extra, tag):
+    db = write_db(entries, os.path.join(CHECK_DIR, tag, "compile_commands.json"))
+    cmd = [CPPCHECK, "--project=" + db, "--std=c11", "--library=posix", "--quiet",
+           "-j%d" % JOBS, "--template=" + TEMPLATE,
+           "--suppress=missingIncludeSystem", "--suppress=missingInclude",
+           "--suppress=unmatchedSuppression", "--suppress=checkersReport"] + extra
+    r = run(cmd)
+    out = []
+    for line in r.stdout.splitlines():
+        m = CPPCHECK_RE.match(line)
+        if m:
+            out.append((rel(m.group(1)), int(m.group(2)), m.group(5), m.group(6), m.group(4)))
+        elif "error" in line.lower() and "cppcheck" in line.lower():
+            out.append(("-", 0, "cppcheckError", line, "error"))
+    return sorted(set(out))
+
+
+def project_entries(db):
+    return [e for e in db if not excluded(e["file"])]
+
+
+def gate_cppcheck(db):
+    supp = read_table("cppcheck_suppressions.txt", 2)
+    res = cppcheck(project_entries(db),
+                   ["--enable=warning,style,performance,portability"], "cppcheck")
+    return ["%s:%d: cppcheck: %s: %s [%s]" % (f, l, sev, msg, i)
+            for f, l, i, msg, sev in res
+            if not f.startswith("/usr/") and not excluded(f)
+            and not any(s[0] == i and globs_match(s[1], f) for s in supp)]
+
+
+def misra_deviations():
+    rows = read_table("misra_deviations.txt", 2)
+    docs = ""
+    p = os.path.join(ROOT, "docs", "contributing.md")
+    if os.path.isfile(p):
+        with open(p) as f:
+            docs = f.read()
+    problems = []
+    for rule, globs, reason, n in rows:
+        if not re.match(r"^\d+\.\d+$", rule):
+            problems.append("tests/gates/misra_deviations.txt:%d: misra: bad rule '%s'" % (n, rule))
+        elif docs and ("Rule %s " % rule) not in docs and ("Rule %s|" % rule) not in docs:
+            problems.append("tests/gates/misra_deviations.txt:%d: misra: deviation of Rule %s "
+                            "is not documented in docs/contributing.md" % (n, rule))
+    return rows, problems
+
+
+def gate_misra(db):
+    rows, problems = misra_deviations()
+    fw = [e for e in project_entries(db)
+          if e["file"].startswith("app/") or e["file"].startswith("hal/")]
+    if not fw:
+        say("misra: no app/ or hal/ sources yet")
+        return problems
+    res = cppcheck(fw, ["--addon=misra"], "misra")
+    used = {}
+    found = list(problems)
+    for f, l, i, msg, sev in res:
+        if not (f.startswith("app/") or f.startswith("hal/")):
+            continue  # MISRA is applied to app/ and hal/ only
+        m = re.match(r"misra-c2012-(\d+\.\d+)$", i)
+        if not m:
+            if i.startswith("misra") or sev == "error":
+                found.append("%s:%d: misra: %s [%s]" % (f, l, msg, i))
+            continue
+        rule = m.group(1)
+        dev = next((d for d in rows if d[0] == rule and globs_match(d[1], f)), None)
+        if dev:
+            used[dev[3]] = used.get(dev[3], 0) + 1
+        else:
+            found.append("%s:%d: misra: violation of MISRA C:2012 Rule %s (not in "
+                         "tests/gates/misra_deviations.txt) [%s]" % (f, l, rule, i))
+    say("misra: %d files, %d deviated findings under %d recorded deviations" %
+        (len(fw), sum(used.values()), len(rows)))
+    return found
+
+
+# gcc-only options clang does not take (the database is made from gcc lines).
+GCC_ONLY = re.compile(r"^(-fstack-usage|-fcallgraph-info.*|-fanalyzer|-fno-sanitize-recover.*|"
+                      r"-Werror.*|-W.*|-MMD|-MP|--coverage|-fprofile.*|-ftest-coverage)$")
+
+
+def clang_args(argv):
+    return [a for a in argv if not GCC_ONLY.match(a)]
+
+
+TIDY_RE = re.compile(r"^(.+?):(\d+):(\d+): (warning|error): (.*?) \[([\w.,\-]+)\]$")
+
+
+def gate_tidy(db):
+    entries = [e for e in project_entries(db)]
+    if not entries:
+        return []
+    dbdir = os.path.join(CHECK_DIR, "tidy")
+    write_db(entries, os.path.join(dbdir, "compile_commands.json"), clang_args)
+    cfg = os.path.join(HERE, "clang-tidy.yaml")
+
+    def one(e):
+        r = run([CLANG_TIDY, "--quiet", "--config-file=" + cfg, "-p", dbdir, e["file"]],
+                stderr=subprocess.STDOUT)
+        return e["file"], r.returncode, r.stdout
+
+    found = set()
+    with concurrent.futures.ThreadPoolExecutor(JOBS) as ex:
+        for src, rc, out in ex.map(one, entries):
+            hits = 0
+            for line in out.splitlines():
+                m = TIDY_RE.match(line)
+                if m:
+                    f = rel(m.group(1))
+                    if f.startswith("/usr/") or excluded(f):
+                        continue
+                    hits += 1
+                    found.add("%s:%s: tidy: %s [%s]" % (f, m.group(2), m.group(5), m.group(6)))
+            if rc != 0 and hits == 0:
+                found.add("%s:0: tidy: clang-tidy failed: %s" % (src, out.strip()[-400:]))
+    say("tidy: %d files" % len(entries))
+    return sorted(found)
+
+
+def gate_analyzer(db):
+    fw = [e for e in project_entries(db) if is_fw(e["file"])]
+    if not fw:
+        say("analyzer: no firmware sources yet")
+        return []
+    tmp = tempfile.mkdtemp(prefix="pssm-analyzer-")
+
+    def one(item):
+        i, e = item
+        argv = list(e["arguments"])
+        o = argv.index("-o")
+        argv[o + 1] = os.path.join(tmp, "%d.o" % i)
+        argv = [a for a in argv if a not in ("-MMD", "-MP")] + ["-fanalyzer", "-Werror"]
+        r = run(argv)
+        return e["file"], r.returncode, r.stdout
+
+    found = []
+    try:
+        with concurrent.futures.ThreadPoolExecutor(JOBS) as ex:
+            for src, rc, out in ex.map(one, enumerate(fw)):
+                msgs = [l for l in out.splitlines()
+                        if re.match(r"^.+?:\d+:\d+: (warning|error): ", l)]
+                for l in msgs:
+                    found.append("analyzer: " + l)
+                if rc != 0 and not msgs:
+                    found.append("%s:0: analyzer: gcc -fanalyzer failed: %s" % (src, out[-400:]))
+    finally:
+        shutil.rmtree(tmp, ignore_errors=True)
+    say("analyzer: %d firmware sources" % len(fw))
+    return found
+
+
+# ---------------------------------------------------------------------------
+# Stack budget
+# ---------------------------------------------------------------------------
+CI_NODE = re.compile(r'^node: \{ title: "([^"]+)" label: "([^"]*)"(.*)\}$')
+CI_EDGE = re.compile(r'^edge: \{ sourcename: "([^"]+)" targetname: "([^"]+)"')
+SU_LABEL = re.compile(r"^(.*?)\\n(.*?)\\n(\d+) bytes \(([a-z,]+)\)")
+
+
+def read_ci(path):
+    """One -fcallgraph-info=su file -> (source, defined, edges)."""
+    src = None
+    defined = {}  # title -> (name, loc, bytes, qualifier)
+    edges = []
+    with open(path) as f:
+        for line in f:
+            line = line.strip()
+            if line.startswith("graph: { title:"):
+                src = line.split('"')[1]
+                continue
+            m = CI_NODE.match(line)
+            if m:
+                lm = SU_LABEL.match(m.group(2))
+                if lm:
+                    defined[m.group(1)] = (lm.group(1), lm.group(2), int(lm.group(3)), lm.group(4))
+                continue
+            m = CI_EDGE.match(line)
+            if m:
+                edges.append((m.group(1), m.group(2)))
+    return src, defined, edges
+
+
+def address_taken(obj, src, defined_titles):
+    """Functions whose address the object takes (relocations that are not
+    calls), as call-graph titles: static functions are 'src:name'."""
+    r = run(["readelf", "-sSrW", obj], stderr=subprocess.DEVNULL)
+    sections = {}
+    funcs = []  # (ndx, value, size, name, local)
+    taken = set()
+    mode = None
+    relocs = []
+    for line in r.stdout.splitlines():
+        if line.startswith("Section Headers:"):
+            mode = "sec"
+            continue
+        if line.startswith("Relocation section"):
+            # Only code and data take addresses; unwind and debug info
+            # reference every function.
+            rsec = line.split("'")[1] if "'" in line else ""
+            mode = None if re.match(r"^\.rela?\.(eh_frame|debug|note|comment)", rsec) else "rel"
+            continue
+        if line.startswith("Symbol table"):
+            mode = "sym"
+            continue
+        f = line.split()
+        if mode == "sec":
+            m = re.match(r"^\s*\[\s*(\d+)\]\s+(\S+)", line)
+            if m:
+                sections[m.group(1)] = m.group(2)
+        elif mode == "sym" and len(f) >= 8 and f[3] == "FUNC":
+            funcs.append((f[6], int(f[1], 16), int(f[2]), f[7], f[4] == "LOCAL"))
+        elif mode == "rel" and len(f) >= 5 and f[2].startswith("R_X86_64"):
+            relocs.append((f[2], f[4], f[-1] if len(f) >= 7 else "0", line))
+    byname = {fn[3]: fn for fn in funcs}
+    secidx = {v: k for k, v in sections.items()}
+    for rtype, sym, addend, line in relocs:
+        if rtype == "R_X86_64_PLT32":
+            continue  # a call or tail call: a call-graph edge already
+        m = re.search(r"\s(\S+) ([+-]) ([0-9a-f]+)$", line)
+        if not m:
+            continue
+        sym, sign, add = m.group(1), m.group(2), int(m.group(3), 16)
+        add = -add if sign == "-" else add
+        fn = None
+        if sym in byname:
+            fn = byname[sym]
+        elif sym in secidx:
+            off = add + (4 if rtype in ("R_X86_64_PC32", "R_X86_64_PLT32") else 0)
+            ndx = secidx[sym]
+            fn = next((x for x in funcs if x[0] == ndx and x[1] <= off < x[1] + max(x[2], 1)), None)
+        if fn is None:
+            if sym not in secidx:
+                taken.add(sym)  # another object's global: kept if it is a function
+            continue
+        name, local = fn[3], fn[4]
+        title = "%s:%s" % (src, name) if local and ("%s:%s" % (src, name)) in defined_titles else name
+        taken.add(title)
+    return taken
+
+
+def read_extern_costs():
+    costs = {}
+    for name, nbytes, reason, n in read_table("stack_extern.txt", 2):
+        costs[name] = int(nbytes)
+    return costs
+
+
+def stack_board(board, costs):
+    o = board_out(board)
+    objdir = os.path.join(ROOT, o, "obj")
+    budget_s = make_var(board, "BOARD_STACK_BUDGET_BYTES")
+    if not budget_s.isdigit():
+        return ["boards/%s/board.mk:0: stack: BOARD_STACK_BUDGET_BYTES is not set" % board]
+    budget = int(budget_s)
+    cis = []
+    for d, _, names in os.walk(objdir):
+        cis += [os.path.join(d, n) for n in names if n.endswith(".ci")]
+    if not cis:
+        say("stack %s: no firmware call graphs (.ci) under %s yet" % (board, rel(objdir)))
+        return []
+    defined, edges, src_of = {}, [], {}
+    objs = []
+    for ci in sorted(cis):
+        src, dfn, eds = read_ci(ci)
+        if src is None or not is_fw(rel(src)):
+            continue
+        defined.update(dfn)
+        edges += eds
+        for t in dfn:
+            src_of[t] = src
+        objs.append((ci[:-3] + ".o", src, set(dfn)))
+    titles = set(defined)
+    taken = set()
+    for obj, src, dts in objs:
+        if os.path.isfile(obj):
+            taken |= address_taken(obj, src, titles)
+    taken &= titles
+    found = []
+    calls = {t: set() for t in titles}
+    indirect_callers = set()
+    externs = set()
+    for s, t in edges:
+        if s not in calls:
+            continue
+        if t == "__indirect_call":
+            indirect_callers.add(s)
+            calls[s] |= {("ind", x) for x in taken}
+        elif t in titles:
+            calls[s].add(("dir", t))
+        else:
+            externs.add(t)
+            calls[s].add(("ext", t))
+    for t, (name, loc, nbytes, q) in sorted(defined.items()):
+        if q == "dynamic":
+            found.append("%s: stack: %s uses dynamic stack (alloca or VLA): not allowed in "
+                         "firmware" % (loc, name))
+    # Worst path by depth-first search; a back edge is recursion.
+    memo, state, recursion = {}, {}, []
+
+    def cost_ext(t):
+        return costs.get(t, costs.get("*", 0))
+
+    def worst(t, stack):
+        if t in memo:
+            return memo[t]
+        state[t] = 1
+        best, path = 0, []
+        for kind, c in sorted(calls[t]):
+            if kind == "ext":
+                w, p = cost_ext(c), [("ext", c, cost_ext(c))]
+            elif state.get(c) == 1:
+                cyc = stack[stack.index(c):] + [c] if c in stack else [t, c]
+                recursion.append(cyc)
+                continue
+            else:
+                w, p = worst(c, stack + [c])
+                p = [(kind, c, defined[c][2])] + p
+            if w > best:
+                best, path = w, p
+        state[t] = 2
+        memo[t] = (defined[t][2] + best, path)
+        return memo[t]
+
+    callees = set()
+    for t in titles:
+        callees |= {c for k, c in calls[t] if k != "ext"}
+    roots = sorted(t for t in titles if t not in callees) or sorted(titles)
+    results = []
+    for r in sorted(titles):
+        if r not in memo:
+            worst(r, [r])
+    for r in roots:
+        results.append((memo[r][0], r))
+    seen_cyc = set()
+    for cyc in recursion:
+        key = tuple(sorted(set(cyc)))
+        if key in seen_cyc:
+            continue
+        seen_cyc.add(key)
+        names = " -> ".join(defined[c][0] if c in defined else c for c in cyc)
+        found.append("%s: stack: recursion (unbounded stack): %s" %
+                     (defined[cyc[0]][1] if cyc[0] in defined else "-", names))
+
+    def fmt(root):
+        total, path = memo[root]
+        parts = ["%s (%d)" % (defined[root][0], defined[root][2])]
+        for kind, c, nb in path:
+            if kind == "ext":
+                parts.append("%s (extern, assumed %d)" % (c, nb))
+            else:
+                parts.append("%s%s (%d)" % ("[indirect] " if kind == "ind" else "",
+                                            defined[c][0], nb))
+        return total, " -> ".join(parts)
+
+    results.sort(reverse=True)
+    main = next((t for t in roots if t == "main"), None)
+    if results:
+        total, text = fmt(results[0][1])
+        say("stack %s: worst path %d B of budget %d B: %s" % (board, total, budget, text))
+        if main and main != results[0][1]:
+            mt, mtext = fmt(main)
+            say("stack %s: from main %d B: %s" % (board, mt, mtext))
+        if indirect_callers:
+            say("stack %s: indirect calls bounded by the %d address-taken firmware functions" %
+                (board, len(taken)))
+        unk = sorted(e for e in externs if e not in costs)
+        if unk:
+            say("stack %s: %d external functions charged the default %d B: %s" %
+                (board, len(unk), costs.get("*", 0), " ".join(unk[:12]) +
+                 (" ..." if len(unk) > 12 else "")))
+    for total, r in results:
+        if total > budget:
+            _, text = fmt(r)
+            found.append("%s: stack: worst call path from %s needs %d B, over the budget of "
+                         "%d B (boards/%s/board.mk BOARD_STACK_BUDGET_BYTES): %s" %
+                         (defined[r][1], defined[r][0], total, budget, board, text))
+    return found
+
+
+def gate_stack():
+    costs = read_extern_costs()
+    found = []
+    for b in boards():
+        found += stack_board(b, costs)
+    return found
+
+
+# ---------------------------------------------------------------------------
+# Architecture borders
+# ---------------------------------------------------------------------------
+ALLOCATOR = {"malloc", "calloc", "realloc", "free", "strdup", "strndup", "aligned_alloc",
+             "posix_memalign", "memalign", "valloc", "pvalloc", "reallocarray"}
+PLANT_SYMS = re.compile(r"^(mdl_\w+|klu_\w+|amd_\w+|colamd\w*|btf_\w+|SuiteSparse_\w+|"
+                        r"config_\w+)$")
+INCLUDE_RE = re.compile(r'^\s*#\s*include\s*([<"])([^>"]+)[>"]')
+PREFIXES = [("app/", ("decu_",), ("main",)),
+            ("hal/", ("hal_",), ()),
+            ("model/", ("mdl_",), ()),
+            ("sim_host/", ("rig_", "sim_"), ("main",))]
+
+
+def strip_c(text):
+    """Comments and string/char literals blanked, line structure kept."""
+    out = []
+    i, n = 0, len(text)
+    while i < n:
+        c = text[i]
+        if text.startswith("/*", i):
+            j = text.find("*/", i + 2)
+            j = n if j < 0 else j + 2
+            out.append(re.sub(r"[^\n]", " ", text[i:j]))
+            i = j
+        elif text.startswith("//", i):
+            j = text.find("\n", i)
+            j = n if j < 0 else j
+            out.append(" " * (j - i))
+            i = j
+        elif c in "\"'":
+            j = i + 1
+            while j < n and text[j] != c and text[j] != "\n":
+                j += 2 if text[j] == "\\" else 1
+            out.append(c + " " * (min(j, n) - i - 1) + (c if j < n else ""))
+            i = j + 1
+        else:
+            out.append(c)
+            i += 1
+    return "".join(out)
+
+
+def nm(path, extra=()):
+    r = run(["nm", "-P"] + list(extra) + [path], stderr=subprocess.DEVNULL)
+    syms = []
+    for line in r.stdout.splitlines():
+        f = line.split()
+        if len(f) >= 2 and not line.endswith(":"):
+            syms.append((f[0], f[1]))
+    return syms
+
+
+def source_of_obj(objdir, obj):
+    r = os.path.relpath(obj, objdir)
+    return r[:-2] + ".c"
+
+
+def gate_borders():
+    found = []
+    payload_allow = read_table("payload_allow.txt", 1)
+    files = tracked_c()
+    for f in files:
+        with open(os.path.join(ROOT, f), errors="replace") as fh:
+            text = fh.read()
+        clean = strip_c(text)
+        raw_lines = text.splitlines()
+        for n, line in enumerate(raw_lines, 1):
+            m = INCLUDE_RE.match(line)
+            if not m:
+                continue
+            inc = m.group(2)
+            base = os.path.basename(inc)
+            if f.startswith("app/") and (re.search(r"(^|/)model/", inc) or base.startswith("mdl_")):
+                found.append("%s:%d: borders: app/ includes plant code <%s>: the DECU sees the "
+                             "engine only through the bus" % (f, n, inc))
+            if f.startswith("model/") and (re.search(r"(^|/)hal/", inc) or base.startswith("hal_")
+                                           or inc.startswith("linux/can")
+                                           or inc == "sys/socket.h"):
+                found.append("%s:%d: borders: model/ includes <%s>: the plant is pure "
+                             "computation, no HAL, no I/O" % (f, n, inc))
+        # Payload bytes: files that handle CAN frames must not index .data.
+        if f.startswith("tests/") or not f.endswith(".c"):
+            continue
+        if any(fnmatch.fnmatch(f, a[0]) for a in payload_allow):
+            continue
+        if not re.search(r"\b(hal_can_frame_t|can_frame|canfd_frame)\b", clean):
+            continue
+        for n, line in enumerate(clean.splitlines(), 1):
+            if re.search(r"(\.|->)\s*data\b", line):
+                found.append("%s:%d: borders: touches CAN payload bytes (.data) outside the "
+                             "generated code / HAL (pack and unpack with pssm_can_*): %s" %
+                             (f, n, raw_lines[n - 1].strip()))
+    for b in boards():
+        o = board_out(b)
+        objdir = os.path.join(ROOT, o, "obj")
+        if not os.path.isdir(objdir):
+            continue
+        for d, _, names in os.walk(objdir):
+            for name in sorted(names):
+                if not name.endswith(".o"):
+                    continue
+                obj = os.path.join(d, name)
+                src = source_of_obj(objdir, obj)
+                if excluded(src):
+                    continue
+                syms = nm(obj)
+                if is_fw(src):
+                    for s, t in syms:
+                        if t == "U" and s in ALLOCATOR:
+                            found.append("%s:0: borders: object %s references the allocator "
+                                         "(%s): firmware memory is static" % (src, rel(obj), s))
+                for prefix, want, allowed in PREFIXES:
+                    if not src.startswith(prefix):
+                        continue
+                    for s, t in syms:
+                        if t in "TDBR" and not s.startswith(want) and s not in allowed:
+                            found.append("%s:0: borders: external symbol '%s' lacks the %s "
+                                         "prefix %s (make it static or rename)" %
+                                         (src, s, prefix, "/".join(want)))
+        image = os.path.join(ROOT, o, "bin", "decu")
+        if os.path.isfile(image):
+            bad = sorted({s for s, t in nm(image) if PLANT_SYMS.match(s)})
+            if bad:
+                found.append("%s:0: borders: the DECU image contains plant/rig symbols: %s" %
+                             (rel(image), " ".join(bad[:10]) + (" ..." if len(bad) > 10 else "")))
+        else:
+            say("borders %s: no DECU image (%s) yet: image checks skipped" % (b, rel(image)))
+    return sorted(set(found))
+
+
+# ---------------------------------------------------------------------------
+# Coverage
+# ---------------------------------------------------------------------------
+def cmd_coverage():
+    cov = os.environ.get("COV_BUILD", os.path.join(BUILD, "cov"))
+    flags = ["CFLAGS_EXTRA=--coverage -O0", "LDFLAGS_EXTRA=--coverage", "BUILD=" + cov]
+    for d, _, names in os.walk(os.path.join(ROOT, cov)):
+        for n in names:
+            if n.endswith(".gcda"):
+                os.remove(os.path.join(d, n))
+    rig_boards = [b for b in ("x86_uxbus",) if b in boards()]
+    for b, targets in [("host", ["all", "unit-test"])] + [(b, ["all"]) for b in rig_boards]:
+        r = run(["make", "-j%d" % JOBS, "BOARD=" + b] + flags + targets)
+        if r.returncode != 0:
+            say("\n".join(r.stdout.splitlines()[-30:]))
+            say("FAIL coverage: build of %s failed" % b)
+            return 1
+    tests = make_var_cov("UNIT_TESTS", cov)
+    env = dict(os.environ, CMOCKA_MESSAGE_OUTPUT="stdout", PSSM_ROOT=ROOT,
+               PSSM_BUILD=os.path.join(ROOT, cov), PSSM_SKIP_VM="1")
+    nfail = 0
+    for t in tests:
+        r = run([t], env=env, timeout=600)
+        if r.returncode != 0:
+            nfail += 1
+            say("coverage: unit test %s failed (exit %d)" % (t, r.returncode))
+    scripts = [s for s in make_var_cov("SCRIPT_TESTS", cov)
+               if re.search(os.environ.get("COV_SCRIPTS", r"(^|/)(rig|scenario)"), s)]
+    for s in scripts:
+        r = run([s], env=env, timeout=900)
+        if r.returncode not in (0, 77):
+            nfail += 1
+            say("coverage: script test %s failed (exit %d)" % (s, r.returncode))
+    html = os.path.join(cov, "coverage", "index.html")
+    os.makedirs(os.path.dirname(html), exist_ok=True)
+    summ = os.path.join(cov, "coverage", "summary.json")
+    filters = ["--filter", r"app/", "--filter", r"hal/",
+               "--filter", re.escape(cov) + r"/[^/]+/gen/"]
+    r = run(["gcovr", "-r", ROOT, "--object-directory", os.path.join(ROOT, cov)] + filters +
+            ["--exclude-unreachable-branches", "--html-details", html,
+             "--json-summary", summ, "-s"])
+    if r.returncode != 0:
+        say(r.stdout)
+        say("FAIL coverage: gcovr failed")
+        return 1
+    with open(summ) as f:
+        s = json.load(f)
+    say("coverage: lines %.1f%% (%d/%d), branches %.1f%% (%d/%d), functions %.1f%% (%d/%d) "
+        "of app/, hal/ and generated code; %d unit tests, %d rig/scenario scripts; HTML %s" %
+        (s["line_percent"], s["line_covered"], s["line_total"],
+         s["branch_percent"], s["branch_covered"], s["branch_total"],
+         s.get("function_percent", 0.0), s.get("function_covered", 0), s.get("function_total", 0),
+         len(tests), len(scripts), html))
+    if nfail:
+        say("FAIL coverage: %d test programs failed under coverage" % nfail)
+        return 1
+    return 0
+
+
+def make_var_cov(var, cov):
+    r = run(["make", "-s", "BOARD=host", "BUILD=" + cov, "print-" + var],
+            stderr=subprocess.DEVNULL)
+    return r.stdout.split()
+
+
+# ---------------------------------------------------------------------------
+def report(name, found):
+    for f in found:
+        say(f)
+    if found:
+        say("FAIL %s: %d finding%s" % (name, len(found), "" if len(found) == 1 else "s"))
+    else:
+        say("ok   %s" % name)
+    return not found
+
+
+def main(argv):
+    if len(argv) != 2:
+        say(__doc__)
+        return 2
+    what = argv[1]
+    if what == "format":
+        return cmd_format()
+    if what == "coverage":
+        return cmd_coverage()
+    simple = {"format-check": gate_format_check, "build": gate_build,
+              "stack": gate_stack, "borders": gate_borders}
+    needs_db = {"cppcheck": gate_cppcheck, "misra": gate_misra, "tidy": gate_tidy,
+                "analyzer": gate_analyzer}
+    if what in simple:
+        return 0 if report(what, simple[what]()) else 1
+    if what in needs_db:
+        return 0 if report(what, needs_db[what](compile_commands())) else 1
+    if what != "check":
+        say(__doc__)
+        return 2
+    results = []
+    results.append(("format-check", report("format-check", gate_format_check())))
+    built = report("build", gate_build())
+    results.append(("build", built))
+    db = compile_commands()
+    write_db(db, os.path.join(CHECK_DIR, "compile_commands.json"))
+    for name, fn in [("cppcheck", gate_cppcheck), ("misra", gate_misra), ("tidy", gate_tidy),
+                     ("analyzer", gate_analyzer)]:
+        results.append((name, report(name, fn(db))))
+    results.append(("stack", report("stack", gate_stack())))
+    results.append(("borders", report("borders", gate_borders())))
+    bad = [n for n, ok in results if not ok]
+    say("")
+    if bad:
+        say("make check: FAILED gates: %s" % " ".join(bad))
+        return 1
+    say("make check: all %d gates passed" % len(results))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv))
