@@ -102,8 +102,11 @@ def tracked_c():
 
 
 def boards():
+    """Every board (boards/*/board.mk), or those named in GATES_BOARDS."""
     d = os.path.join(ROOT, "boards")
-    return sorted(b for b in os.listdir(d) if os.path.isfile(os.path.join(d, b, "board.mk")))
+    have = sorted(b for b in os.listdir(d) if os.path.isfile(os.path.join(d, b, "board.mk")))
+    want = os.environ.get("GATES_BOARDS", "").split()
+    return [b for b in have if b in want] if want else have
 
 
 def board_targets(board):
@@ -470,6 +473,11 @@ def address_taken(obj, src, defined_titles):
     return taken
 
 
+# x86-64 System V: a leaf function may use 128 bytes below the stack pointer
+# that its -fstack-usage figure does not count; every path ends in a leaf.
+RED_ZONE = 128
+
+
 def read_extern_costs():
     costs = {}
     for name, nbytes, reason, n in read_table("stack_extern.txt", 2):
@@ -562,7 +570,7 @@ def stack_board(board, costs):
         if r not in memo:
             worst(r, [r])
     for r in roots:
-        results.append((memo[r][0], r))
+        results.append((memo[r][0] + RED_ZONE, r))
     seen_cyc = set()
     for cyc in recursion:
         key = tuple(sorted(set(cyc)))
@@ -575,6 +583,7 @@ def stack_board(board, costs):
 
     def fmt(root):
         total, path = memo[root]
+        total += RED_ZONE
         parts = ["%s (%d)" % (defined[root][0], defined[root][2])]
         for kind, c, nb in path:
             if kind == "ext":
@@ -582,7 +591,7 @@ def stack_board(board, costs):
             else:
                 parts.append("%s%s (%d)" % ("[indirect] " if kind == "ind" else "",
                                             defined[c][0], nb))
-        return total, " -> ".join(parts)
+        return total, " -> ".join(parts) + " + %d B red zone" % RED_ZONE
 
     results.sort(reverse=True)
     main = next((t for t in roots if t == "main"), None)

@@ -1,0 +1,73 @@
+#!/usr/bin/env bash
+# Test of the quality gates themselves (issue 7).
+#
+# 1. Builds a miniature PSSM tree (tests/gates/mktree.sh: the fixture tree
+#    plus the real Makefile, board fragments and gate machinery) in a temp
+#    folder and requires `make check` to pass on it.
+# 2. For every planted violation in tests/gates/fixtures/plants/<case>/
+#    (files/ is copied over a copy of the clean tree; `case` names the gate
+#    and the message expected), requires that gate to FAIL and to print the
+#    expected message (an extended regex naming the file and line).
+# 3. Requires `make format` to repair the mis-formatted plant.
+# Exit 0 when every case behaves, 1 otherwise; prints one line per case.
+set -u
+here=$(cd "$(dirname "$0")" && pwd)
+for tool in clang-format cppcheck clang-tidy gcc git readelf nm; do
+    command -v "$tool" >/dev/null || { echo "skip: $tool not installed"; exit 77; }
+done
+tmp=$(mktemp -d "${TMPDIR:-/tmp}/pssm-gates.XXXXXX")
+trap 'rm -rf "$tmp"' EXIT
+export JOBS=${JOBS:-2}
+unset BUILD
+fails=0
+note() { printf '%s\n' "$*"; }
+
+clean=$tmp/clean
+"$here/mktree.sh" "$clean" || { note "FAIL could not make the fixture tree"; exit 1; }
+if (cd "$clean" && make -s check) >"$tmp/clean.log" 2>&1; then
+    note "ok   clean tree passes make check ($(grep -c '^ok ' "$tmp/clean.log") gates ok)"
+else
+    note "FAIL clean tree does not pass make check:"
+    cat "$tmp/clean.log"
+    exit 1
+fi
+
+for dir in "$here"/fixtures/plants/*/; do
+    name=$(basename "$dir")
+    gate=$(sed -n 's/^gate: //p' "$dir/case")
+    expect=$(sed -n 's/^expect: //p' "$dir/case")
+    t=$tmp/$name
+    cp -a "$clean" "$t"
+    cp -r "$dir/files/." "$t/"
+    (cd "$t" && git add -A)
+    log=$tmp/$name.log
+    (
+        cd "$t" || exit 2
+        export GATES_BOARDS=host # one board is enough to show each gate failing
+        case $gate in
+        stack | borders) python3 tests/gates/gates.py build >/dev/null || exit 3 ;;
+        esac
+        python3 tests/gates/gates.py "$gate"
+    ) >"$log" 2>&1
+    rc=$?
+    if [ "$rc" -eq 1 ] && grep -Eq -- "$expect" "$log" && grep -q "^FAIL $gate:" "$log"; then
+        note "ok   $name: gate $gate fails: $(grep -E -m1 -- "$expect" "$log" | cut -c1-150)"
+    else
+        note "FAIL $name: gate $gate exit $rc, expected a failure matching: $expect"
+        sed 's/^/     | /' "$log" | tail -25
+        fails=$((fails + 1))
+    fi
+    if [ "$name" = format ]; then
+        if (cd "$t" && make -s format >/dev/null && make -s format-check >/dev/null); then
+            note "ok   format: make format repairs it, format-check then passes"
+        else
+            note "FAIL format: make format did not repair the planted line"
+            fails=$((fails + 1))
+        fi
+    fi
+    rm -rf "$t"
+done
+
+n=$(ls -d "$here"/fixtures/plants/*/ | wc -l)
+note "$((n + 2 - fails)) of $((n + 2)) gate checks behave"
+[ "$fails" -eq 0 ]
