@@ -8,7 +8,8 @@
 #    (files/ is copied over a copy of the clean tree; `case` names the gate
 #    and the message expected), requires that gate to FAIL and to print the
 #    expected message (an extended regex naming the file and line).
-# 3. Requires `make format` to repair the mis-formatted plant.
+# 3. Requires `make coverage` to print its summary line and write the HTML
+#    report, and `make format` to repair the mis-formatted plant.
 # Exit 0 when every case behaves, 1 otherwise; prints one line per case.
 set -u
 here=$(cd "$(dirname "$0")" && pwd)
@@ -30,6 +31,16 @@ else
     note "FAIL clean tree does not pass make check:"
     cat "$tmp/clean.log"
     exit 1
+fi
+
+if (cd "$clean" && make -s coverage) >"$tmp/cov.log" 2>&1 &&
+    grep -Eq '^coverage: lines [0-9.]+% \([0-9]+/[0-9]+\), branches [0-9.]+% .* 1 unit tests' "$tmp/cov.log" &&
+    [ -s "$clean/build/cov/coverage/index.html" ]; then
+    note "ok   make coverage: $(grep '^coverage:' "$tmp/cov.log" | cut -c1-120)"
+else
+    note "FAIL make coverage gave no summary or no HTML report:"
+    tail -20 "$tmp/cov.log"
+    fails=$((fails + 1))
 fi
 
 for dir in "$here"/fixtures/plants/*/; do
@@ -69,5 +80,5 @@ for dir in "$here"/fixtures/plants/*/; do
 done
 
 n=$(ls -d "$here"/fixtures/plants/*/ | wc -l)
-note "$((n + 2 - fails)) of $((n + 2)) gate checks behave"
+note "$((n + 3 - fails)) of $((n + 3)) gate checks behave"
 [ "$fails" -eq 0 ]
