@@ -4,7 +4,9 @@
 #    adjacent parameters of one type (t41_k, p3_pa, dt_s ...); physics code is
 #    full of them and the names carry the units, which is our guard.
 #  - bugprone-reserved-identifier: fires on POSIX feature-test macros
-#    (_GNU_SOURCE, _POSIX_C_SOURCE) that the HAL backends must define.
+#    (_GNU_SOURCE, _POSIX_C_SOURCE) that the HAL backends must define and on
+#    the glibc hooks (__libc_malloc ...) the zero-allocation test interposes;
+#    the naming check below ignores exactly those two patterns.
 #  - clang-diagnostic-*: compiler warnings are gcc's job (-Wall -Wextra
 #    -Werror and more); clang's own, slightly different set would only
 #    duplicate them.  Parse errors are still reported.
@@ -34,3 +36,5 @@ CheckOptions:
   - { key: readability-identifier-naming.TypedefSuffix,       value: _t }
   - { key: readability-identifier-naming.EnumConstantCase,    value: UPPER_CASE }
   - { key: readability-identifier-naming.MacroDefinitionCase, value: UPPER_CASE }
+  - { key: readability-identifier-naming.MacroDefinitionIgnoredRegexp, value: '^_[A-Z0-9_]+_SOURCE$' }
+  - { key: readability-identifier-naming.FunctionIgnoredRegexp, value: '^__libc_[a-z_]+$' }

@@ -54,7 +54,9 @@ def is_gen(path):
 
 
 def is_fw(path):
-    return path.startswith("app/") or path.startswith("hal/") or is_gen(path)
+    """app/, hal/, generated code and the E2E helper in can_dbc/."""
+    return (path.startswith("app/") or path.startswith("hal/") or is_gen(path)
+            or (path.startswith("can_dbc/") and path.endswith((".c", ".h"))))
 
 
 def excluded(path):
@@ -271,12 +273,39 @@ def misra_deviations():
             docs = f.read()
     problems = []
     for rule, globs, reason, n in rows:
+        rule = rule.split("@")[0]
         if not re.match(r"^\d+\.\d+$", rule):
             problems.append("tests/gates/misra_deviations.txt:%d: misra: bad rule '%s'" % (n, rule))
         elif docs and ("Rule %s " % rule) not in docs and ("Rule %s|" % rule) not in docs:
             problems.append("tests/gates/misra_deviations.txt:%d: misra: deviation of Rule %s "
                             "is not documented in docs/contributing.md" % (n, rule))
     return rows, problems
+
+
+_lines = {}
+
+
+def source_line(path, line):
+    if path not in _lines:
+        try:
+            with open(os.path.join(ROOT, path), errors="replace") as fh:
+                _lines[path] = fh.read().splitlines()
+        except OSError:
+            _lines[path] = []
+    src = _lines[path]
+    return src[line - 1] if 0 < line <= len(src) else ""
+
+
+def deviation_applies(dev, rule, path, line):
+    """dev[0] is 'N.M' or 'N.M@fn1,fn2' (only findings on a line calling
+    one of those functions); dev[1] the file globs."""
+    drule, _, fns = dev[0].partition("@")
+    if drule != rule or not globs_match(dev[1], path):
+        return False
+    if not fns:
+        return True
+    text = source_line(path, line)
+    return any(re.search(r"\b%s\s*\(" % re.escape(fn), text) for fn in fns.split(","))
 
 
 def gate_misra(db):
@@ -294,11 +323,11 @@ def gate_misra(db):
             continue  # MISRA is applied to app/ and hal/ only
         m = re.match(r"misra-c2012-(\d+\.\d+)$", i)
         if not m:
-            if i.startswith("misra") or sev == "error":
+            if i.startswith("misra"):
                 found.append("%s:%d: misra: %s [%s]" % (f, l, msg, i))
-            continue
+            continue  # core cppcheck findings belong to the cppcheck gate
         rule = m.group(1)
-        dev = next((d for d in rows if d[0] == rule and globs_match(d[1], f)), None)
+        dev = next((d for d in rows if deviation_applies(d, rule, f, l)), None)
         if dev:
             used[dev[3]] = used.get(dev[3], 0) + 1
         else:
@@ -460,9 +489,11 @@ def address_taken(obj, src, defined_titles):
         if sym in byname:
             fn = byname[sym]
         elif sym in secidx:
-            off = add + (4 if rtype in ("R_X86_64_PC32", "R_X86_64_PLT32") else 0)
+            # A section-relative reference takes a function's address only
+            # when it points at the entry (jump tables point inside bodies).
+            offs = (add, add + 4)
             ndx = secidx[sym]
-            fn = next((x for x in funcs if x[0] == ndx and x[1] <= off < x[1] + max(x[2], 1)), None)
+            fn = next((x for x in funcs if x[0] == ndx and x[1] in offs), None)
         if fn is None:
             if sym not in secidx:
                 taken.add(sym)  # another object's global: kept if it is a function
@@ -502,13 +533,24 @@ def stack_board(board, costs):
     objs = []
     for ci in sorted(cis):
         src, dfn, eds = read_ci(ci)
-        if src is None or not is_fw(rel(src)):
+        if src is None:
             continue
         defined.update(dfn)
         edges += eds
         for t in dfn:
             src_of[t] = src
         objs.append((ci[:-3] + ".o", src, set(dfn)))
+    image = os.path.join(ROOT, o, "bin", "decu")
+    if os.path.isfile(image):
+        # Only what the linker put into the DECU image (not test tables,
+        # not the rig's codecs).
+        in_image = {s.split(".")[0] for s, t in nm(image) if t in "Tt"}
+        for t in [t for t in defined if defined[t][0].split(".")[0] not in in_image]:
+            del defined[t]
+        objs = [(obj, src, dts & set(defined)) for obj, src, dts in objs if dts & set(defined)]
+        say("stack %s: %d functions of the image %s" % (board, len(defined), rel(image)))
+    else:
+        say("stack %s: no DECU image yet: every firmware object counted" % board)
     titles = set(defined)
     taken = set()
     for obj, src, dts in objs:
@@ -634,6 +676,14 @@ ALLOCATOR = {"malloc", "calloc", "realloc", "free", "strdup", "strndup", "aligne
 PLANT_SYMS = re.compile(r"^(mdl_\w+|klu_\w+|amd_\w+|colamd\w*|btf_\w+|SuiteSparse_\w+|"
                         r"config_\w+)$")
 INCLUDE_RE = re.compile(r'^\s*#\s*include\s*([<"])([^>"]+)[>"]')
+# Payload heuristic (files that name a CAN frame type, outside hal/, tests/,
+# generated code and tests/gates/payload_allow.txt): byte access to a
+# frame's data (indexing, pointer arithmetic, dereference), or an indexed
+# byte shifted by a multiple of 8 (hand packing into a local buffer).
+# Handing frame.data whole to pssm_can_* / pssm_e2e_* or memcpy is allowed.
+PAYLOAD_BYTE = re.compile(r"(\.|->)\s*data\s*(\[|\+(?!\+)|-(?![->]))|\*\s*\(?\s*\w+\s*(\.|->)\s*data\b")
+BYTE_SHIFT = re.compile(r"\w\s*\[[^\]]*\][^;]*(<<|>>)\s*\(?\s*(8|16|24|32|40|48|56)u?\b|"
+                        r"(<<|>>)\s*\(?\s*(8|16|24|32|40|48|56)u?\b[^;]*\w\s*\[[^\]]*\]")
 PREFIXES = [("app/", ("decu_",), ("main",)),
             ("hal/", ("hal_",), ()),
             ("model/", ("mdl_",), ()),
@@ -714,10 +764,15 @@ def gate_borders():
         if not re.search(r"\b(hal_can_frame_t|can_frame|canfd_frame)\b", clean):
             continue
         for n, line in enumerate(clean.splitlines(), 1):
-            if re.search(r"(\.|->)\s*data\b", line):
-                found.append("%s:%d: borders: touches CAN payload bytes (.data) outside the "
-                             "generated code / HAL (pack and unpack with pssm_can_*): %s" %
-                             (f, n, raw_lines[n - 1].strip()))
+            why = None
+            if PAYLOAD_BYTE.search(line):
+                why = "indexes CAN payload bytes (.data[i], .data + i, *.data)"
+            elif BYTE_SHIFT.search(line):
+                why = "packs or unpacks bytes by hand (an indexed byte shifted by 8*n)"
+            if why:
+                found.append("%s:%d: borders: %s outside the generated code / HAL / E2E "
+                             "helper (use pssm_can_<msg>_pack/_unpack): %s" %
+                             (f, n, why, raw_lines[n - 1].strip()))
     for b in boards():
         o = board_out(b)
         objdir = os.path.join(ROOT, o, "obj")
