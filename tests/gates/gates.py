@@ -839,16 +839,23 @@ def cmd_coverage():
             say("coverage: unit test %s failed (exit %d)" % (t, r.returncode))
     scripts = [s for s in make_var_cov("SCRIPT_TESTS", cov)
                if re.search(os.environ.get("COV_SCRIPTS", r"(^|/)(rig|scenario)"), s)]
+    logdir = os.path.join(ROOT, cov, "logs")
+    os.makedirs(logdir, exist_ok=True)
     for s in scripts:
         r = run([s], env=env, timeout=900)
+        log = os.path.join(logdir, os.path.basename(s) + ".log")
+        with open(log, "w") as fh:
+            fh.write(r.stdout)
         if r.returncode not in (0, 77):
             nfail += 1
-            say("coverage: script test %s failed (exit %d)" % (s, r.returncode))
+            say("\n".join(r.stdout.splitlines()[-15:]))
+            say("coverage: script test %s failed (exit %d, log %s)" % (s, r.returncode, rel(log)))
     html = os.path.join(cov, "coverage", "index.html")
     os.makedirs(os.path.dirname(html), exist_ok=True)
     summ = os.path.join(cov, "coverage", "summary.json")
     filters = ["--filter", r"app/", "--filter", r"hal/",
-               "--filter", re.escape(cov) + r"/[^/]+/gen/"]
+               "--filter", re.escape(cov) + r"/[^/]+/gen/",
+               "--exclude", r".*/gen/test/"]  # generated test tables are test code
     r = run(["gcovr", "-r", ROOT, "--object-directory", os.path.join(ROOT, cov)] + filters +
             ["--exclude-unreachable-branches", "--html-details", html,
              "--json-summary", summ, "-s"])
