@@ -15,6 +15,7 @@ Run from the top of a PSSM tree (the Makefile does):
     gates.py borders          architecture borders (includes, allocator, image symbols,
                               payload bytes, external symbol prefixes)
     gates.py coverage         --coverage build, unit (+ rig) tests, gcovr branch coverage
+    gates.py libc-stack       measure glibc's stack use (for tests/gates/stack_extern.txt)
 
 The gates discover files (git ls-files, the compile commands that make would
 run), so new parts are checked as they land.  Files under
@@ -894,6 +895,20 @@ def report(name, found):
     return not found
 
 
+def cmd_libc_stack():
+    """Build and run libc_stack_probe.c (static, like the image)."""
+    exe = os.path.join(CHECK_DIR, "libc_stack_probe")
+    os.makedirs(CHECK_DIR, exist_ok=True)
+    r = run([CC, "-std=c11", "-D_DEFAULT_SOURCE", "-O2", "-Wall", "-Wextra", "-Werror", "-static",
+             "-pthread", "-o", exe, os.path.join(HERE, "libc_stack_probe.c")])
+    if r.returncode != 0:
+        say(r.stdout)
+        return 1
+    r = run([exe], stderr=subprocess.DEVNULL)
+    sys.stdout.write(r.stdout)
+    return r.returncode
+
+
 def main(argv):
     if len(argv) != 2:
         say(__doc__)
@@ -903,6 +918,8 @@ def main(argv):
         return cmd_format()
     if what == "coverage":
         return cmd_coverage()
+    if what == "libc-stack":
+        return cmd_libc_stack()
     simple = {"format-check": gate_format_check, "build": gate_build,
               "stack": gate_stack, "borders": gate_borders}
     needs_db = {"cppcheck": gate_cppcheck, "misra": gate_misra, "tidy": gate_tidy,
