@@ -44,8 +44,10 @@ run_cmocka() { # $1 label, $2 binary
     local label=$1 bin=$2 log
     log="$LOGDIR/$label.log"
     want "$label" || return 0
+    local t0=$SECONDS
     CMOCKA_MESSAGE_OUTPUT=stdout timeout 600 "$bin" >"$log" 2>&1
     local rc=$?
+    local dt=$((SECONDS - t0))
     local p f
     p=$(sed -n 's/^\[  PASSED  \] \([0-9]*\) test.*/\1/p' "$log" | tail -1)
     f=$(sed -n 's/^\[  FAILED  \] \([0-9]*\) test.*/\1/p' "$log" | tail -1)
@@ -62,7 +64,7 @@ run_cmocka() { # $1 label, $2 binary
         note "FAIL  $label ($p passed, $f failed; log $log)"
         tail -30 "$log"
     else
-        if [ "$sk" -ne 0 ]; then note "ok    $label ($p, $sk skipped)"; else note "ok    $label ($p)"; fi
+        if [ "$sk" -ne 0 ]; then note "ok    $label ($p, $sk skipped) ${dt}s"; else note "ok    $label ($p) ${dt}s"; fi
     fi
 }
 
@@ -70,11 +72,13 @@ run_script() { # $1 label, $2 script
     local label=$1 script=$2 log rc
     log="$LOGDIR/$label.log"
     want "$label" || return 0
+    local t0=$SECONDS
     timeout 1200 "$script" >"$log" 2>&1
     rc=$?
+    local dt=$((SECONDS - t0))
     if [ "$rc" -eq 0 ]; then
         passed=$((passed + 1))
-        note "ok    $label"
+        note "ok    $label ${dt}s"
     elif [ "$rc" -eq 77 ]; then
         skipped=$((skipped + 1))
         note "skip  $label ($(tail -1 "$log"))"
