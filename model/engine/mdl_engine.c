@@ -1,0 +1,718 @@
+/*
+ * Engine model: data defaults, design-point sizing, steady-state operation
+ * (handles or PLA through the schedules, with limiter selection), guess
+ * table for cold starts, outputs.
+ */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "mdl_engine_comp.h"
+#include "mdl_engine_int.h"
+#include "mdl_gas.h"
+
+const char *const mdl_station_names[MDL_ST_COUNT] = {"0",  "2", "21", "13", "16", "3",  "4",  "41",
+                                                     "45", "5", "6",  "7",  "8",  "c1", "c2", "c3"};
+
+/* guess table axes (corrected form, see docs/engine.md) */
+#define G_NALT  4
+#define G_NMACH 6
+#define G_NPLA  6
+static const double g_alt[G_NALT] = {0.0, 5000.0, 10000.0, 15000.0};
+static const double g_mach[G_NMACH] = {0.0, 0.4, 0.8, 1.2, 1.6, 2.0};
+
+typedef struct {
+    bool valid;
+    double xn[NX];
+} guess_t;
+
+struct mdl_guess_table {
+    guess_t g[G_NALT][G_NMACH][G_NPLA];
+    double pla[G_NPLA];
+};
+static int build_guess_table(mdl_engine_t *e);
+
+void mdl_engine_data_defaults(mdl_engine_data_t *d)
+{
+    memset(d, 0, sizeof *d);
+    snprintf(d->name, sizeof d->name, "unnamed");
+    d->lhv_jpkg = MDL_GAS_LHV_KEROSENE_JPKG;
+    d->eta_mech_hp = 0.99;
+    d->eta_mech_lp = 0.99;
+    d->eta_burner_des = 0.999;
+    d->burner_load_exp = 1.0;
+    d->eta_burner_min = 0.5;
+    d->eta_rh_des = 0.9;
+    d->cd8 = 0.98;
+    d->cfg = 0.98;
+    d->a9_a8_max = 2.0;
+    d->des_m5 = 0.4;
+    d->tbt_cool_eff = 0.5;
+    d->n1_ref_rpm = d->des_n1_rpm = 10000.0;
+    d->n2_ref_rpm = d->des_n2_rpm = 15000.0;
+}
+
+/* ---------------- sizing ---------------- */
+static void scale_compressor(const mdl_map_t *m, mdl_map_scale_t *sc, double wc_kgps, double pr,
+                             double eff)
+{
+    double wcm, prm, effm;
+    mdl_map_lookup(m, m->des_speed, m->des_beta, &wcm, &prm, &effm);
+    sc->s_speed = m->des_speed;
+    sc->s_wc = wc_kgps / wcm;
+    sc->s_pr = (pr - 1.0) / (prm - 1.0);
+    sc->s_eff = eff / effm;
+}
+
+static double turbine_pr_for_work(const mdl_station_t *in, double dh, double eff)
+{
+    double h = mdl_gas_h(in->tt_k, in->far);
+    double tis = mdl_gas_t_from_h(h - dh / eff, in->far, in->tt_k * 0.8);
+    return exp((mdl_gas_phi(in->tt_k, in->far) - mdl_gas_phi(tis, in->far)) / mdl_gas_r(in->far));
+}
+
+static double qfun(double g, double m)
+{
+    return m * pow(1.0 + 0.5 * (g - 1.0) * m * m, -(g + 1.0) / (2.0 * (g - 1.0)));
+}
+
+static double area_for(const mdl_station_t *s, double mach)
+{
+    double g = mdl_gas_gamma(s->tt_k, s->far), r = mdl_gas_r(s->far);
+    return s->w_kgps * sqrt(r * s->tt_k / g) / (s->pt_pa * qfun(g, mach));
+}
+
+static double wcorr(const mdl_station_t *s)
+{
+    return s->w_kgps * sqrt(s->tt_k / 288.15) / (s->pt_pa / 101325.0);
+}
+
+static int size_engine(mdl_engine_t *e, char *err, size_t err_len)
+{
+    const mdl_engine_data_t *d = &e->data;
+    mdl_engine_size_t *z = &e->size;
+    double t0, p0, tt0, pt0, v0;
+    mdl_atmos_isa(d->des_alt_m, d->des_disa_k, &t0, &p0);
+    mdl_freestream(t0, p0, d->des_mach, &tt0, &pt0, &v0);
+    mdl_station_t s2 = {d->des_w2_kgps, tt0, pt0 * mdl_inlet_recovery(d, d->des_mach), 0.0};
+    z->st_des[MDL_ST_0] = (mdl_station_t){d->des_w2_kgps, tt0, pt0, 0.0};
+    z->st_des[MDL_ST_2] = s2;
+    z->t2_des_k = s2.tt_k;
+    /* fan */
+    scale_compressor(&d->map_fan, &z->sc_fan, wcorr(&s2), d->des_fpr_byp, d->des_eta_fan_byp);
+    z->fan_core_kpr = (d->des_fpr_core - 1.0) / (d->des_fpr_byp - 1.0);
+    z->fan_core_keff = d->des_eta_fan_core / d->des_eta_fan_byp;
+    mdl_fan_res_t f;
+    mdl_fan_eval(e, &s2, 1.0, d->map_fan.des_beta, d->des_bpr, d->vigv_des_deg, &f);
+    z->st_des[MDL_ST_21] = f.core;
+    z->st_des[MDL_ST_13] = f.byp;
+    z->pw_fan_des_w = f.pw_w;
+    z->t21_des_k = f.core.tt_k;
+    /* bypass duct */
+    z->wc16_des = f.byp.w_kgps * sqrt(f.byp.tt_k) / f.byp.pt_pa;
+    mdl_duct_kernel(&f.byp, d->dp_bypass, &z->st_des[MDL_ST_16]);
+    /* HPC */
+    scale_compressor(&d->map_hpc, &z->sc_hpc, wcorr(&f.core), d->des_hpc_pr, d->des_eta_hpc);
+    mdl_hpc_res_t h;
+    mdl_hpc_eval(e, &f.core, 1.0, d->map_hpc.des_beta, &h);
+    z->st_des[MDL_ST_3] = h.out;
+    z->st_des[MDL_ST_C1] = h.bleed[MDL_BLEED_HPT_IN];
+    z->st_des[MDL_ST_C2] = h.bleed[MDL_BLEED_HPT_OUT];
+    z->st_des[MDL_ST_C3] = h.bleed[MDL_BLEED_LPT_OUT];
+    z->pw_hpc_des_w = h.pw_w;
+    /* burner: fuel for the design exit temperature */
+    z->wc3_des = h.out.w_kgps * sqrt(h.out.tt_k) / h.out.pt_pa;
+    z->burner_load_des = mdl_burner_loading(&h.out);
+    double eta_b = d->eta_burner_des, far = 0.02, wf = 0.0;
+    double h3 = mdl_gas_h(h.out.tt_k, 0.0);
+    for (int i = 0; i < 30; ++i) {
+        double h4 = mdl_gas_h(d->des_t4_k, far);
+        wf = h.out.w_kgps * (h4 - h3) / (eta_b * d->lhv_jpkg - h4);
+        far = wf / h.out.w_kgps;
+    }
+    if (!(wf > 0.0) || far > MDL_GAS_FAR_STOICH) {
+        snprintf(err, err_len, "design: burner exit temperature %.1f K not reachable", d->des_t4_k);
+        return -1;
+    }
+    z->wf_des_kgps = wf;
+    mdl_station_t s4;
+    mdl_burner_kernel(&h.out, wf, eta_b, d->lhv_jpkg, d->dp_burner, &s4);
+    z->st_des[MDL_ST_4] = s4;
+    /* HPT */
+    mdl_station_t s41;
+    mdl_mix_streams(&s4, &h.bleed[MDL_BLEED_HPT_IN], &s41);
+    z->st_des[MDL_ST_41] = s41;
+    z->t41_des_k = s41.tt_k;
+    double pw_hpt = (h.pw_w + d->pw_offtake_des_w) / d->eta_mech_hp;
+    double pr_hpt = turbine_pr_for_work(&s41, pw_hpt / s41.w_kgps, d->des_eta_hpt);
+    {
+        const mdl_map_t *m = &d->map_hpt;
+        double wpm, effm;
+        mdl_map_lookup(m, m->des_speed, m->des_beta, &wpm, NULL, &effm);
+        z->sc_hpt.s_speed = m->des_speed;
+        z->sc_hpt.s_pr = (pr_hpt - 1.0) / (m->des_beta - 1.0);
+        z->sc_hpt.s_wc = wcorr(&s41) / wpm;
+        z->sc_hpt.s_eff = d->des_eta_hpt / effm;
+        z->hpt_beta_des = m->des_beta;
+    }
+    mdl_turb_res_t th;
+    mdl_turbine_eval(e, true, &s4, &h.bleed[MDL_BLEED_HPT_IN], &h.bleed[MDL_BLEED_HPT_OUT], 1.0,
+                     z->hpt_beta_des, &th);
+    z->st_des[MDL_ST_45] = th.out;
+    z->t45_des_k = th.out.tt_k;
+    /* LPT */
+    double pw_lpt = f.pw_w / d->eta_mech_lp;
+    double pr_lpt = turbine_pr_for_work(&th.out, pw_lpt / th.out.w_kgps, d->des_eta_lpt);
+    {
+        const mdl_map_t *m = &d->map_lpt;
+        double wpm, effm;
+        mdl_map_lookup(m, m->des_speed, m->des_beta, &wpm, NULL, &effm);
+        z->sc_lpt.s_speed = m->des_speed;
+        z->sc_lpt.s_pr = (pr_lpt - 1.0) / (m->des_beta - 1.0);
+        z->sc_lpt.s_wc = wcorr(&th.out) / wpm;
+        z->sc_lpt.s_eff = d->des_eta_lpt / effm;
+        z->lpt_beta_des = m->des_beta;
+    }
+    mdl_station_t none = {0.0, th.out.tt_k, th.out.pt_pa, 0.0};
+    mdl_turb_res_t tl;
+    mdl_turbine_eval(e, false, &th.out, &none, &h.bleed[MDL_BLEED_LPT_OUT], 1.0, z->lpt_beta_des,
+                     &tl);
+    z->st_des[MDL_ST_5] = tl.out;
+    /* mixer areas: core Mach given, bypass area for equal static pressure */
+    const mdl_station_t *s5 = &tl.out, *s16 = &z->st_des[MDL_ST_16];
+    z->a5_m2 = area_for(s5, d->des_m5);
+    double ps5 = mdl_static_pressure(s5, z->a5_m2, NULL);
+    double gb = mdl_gas_gamma(s16->tt_k, 0.0);
+    if (!(s16->pt_pa > ps5 * 1.0001)) {
+        snprintf(err, err_len,
+                 "design: mixer cannot balance: bypass Pt %.0f Pa <= core static %.0f Pa "
+                 "(core/bypass Pt ratio %.3f); change fpr, turbine work or des_m5",
+                 s16->pt_pa, ps5, s5->pt_pa / s16->pt_pa);
+        return -1;
+    }
+    double m16 = sqrt(2.0 / (gb - 1.0) * (pow(s16->pt_pa / ps5, (gb - 1.0) / gb) - 1.0));
+    if (m16 > 0.95) {
+        snprintf(err, err_len, "design: mixer bypass Mach %.2f too high (core/bypass Pt %.3f)", m16,
+                 s5->pt_pa / s16->pt_pa);
+        return -1;
+    }
+    z->a16_m2 = area_for(s16, m16);
+    mdl_station_t s6;
+    double psc, psb;
+    mdl_mixer_kernel(s5, s16, z->a5_m2, z->a16_m2, d->dp_mixer, &s6, &psc, &psb);
+    z->st_des[MDL_ST_6] = s6;
+    z->a6_m2 = z->a5_m2 + z->a16_m2;
+    z->wc6_des = s6.w_kgps * sqrt(s6.tt_k) / s6.pt_pa;
+    /* reheat off at the design point; nozzle throat from flow */
+    mdl_station_t s7;
+    mdl_reheat_eval(e, &s6, 0.0, &s7);
+    z->st_des[MDL_ST_7] = s7;
+    z->st_des[MDL_ST_8] = s7;
+    mdl_noz_res_t nz;
+    mdl_nozzle_kernel(&s7, 1.0, d->cd8, d->cfg, d->a9_a8_max, p0, &nz);
+    z->a8_des_m2 = s7.w_kgps / nz.w_cap_kgps;
+    /* max reheat: fuel for des_t7 at design conditions (schedule reference) */
+    double wfr = 0.0;
+    {
+        double farx = s6.far, fuel6 = mdl_gas_fuel_of(s6.w_kgps, s6.far);
+        double h6 = mdl_gas_h(s6.tt_k, s6.far);
+        for (int i = 0; i < 40; ++i) {
+            double h7 = mdl_gas_h(d->des_t7_k, farx);
+            wfr = (s6.w_kgps * (h7 - h6)) / (d->eta_rh_des * d->lhv_jpkg - h7);
+            farx = mdl_gas_far_of(s6.w_kgps + wfr, fuel6 + wfr);
+        }
+        if (!(wfr > 0.0) || farx > MDL_GAS_FAR_STOICH) {
+            snprintf(err, err_len, "design: reheat exit temperature %.1f K not reachable",
+                     d->des_t7_k);
+            return -1;
+        }
+    }
+    z->wfr_max_des_kgps = wfr;
+    mdl_station_t s7r;
+    mdl_reheat_eval(e, &s6, wfr, &s7r);
+    mdl_nozzle_kernel(&s7r, 1.0, d->cd8, d->cfg, d->a9_a8_max, p0, &nz);
+    z->a8_max_rh_m2 = s7r.w_kgps / nz.w_cap_kgps;
+    return 0;
+}
+
+/* ---------------- normalised unknowns (guess table) ---------------- */
+static void normalise(const mdl_engine_t *e, const double *x, double *xn, bool inverse)
+{
+    double th = e->tt2_k / 288.15, de = e->pt2_pa / 101325.0;
+    for (int i = 0; i < NX; ++i) {
+        double f = 1.0;
+        switch (mdl_solver_kind(i)) {
+        case K_W:
+            f = de / sqrt(th);
+            break;
+        case K_T:
+            f = th;
+            break;
+        case K_P:
+            f = de;
+            break;
+        case K_N:
+            f = sqrt(th);
+            break;
+        case K_PW:
+        case K_WF:
+            f = de * sqrt(th);
+            break;
+        case K_F:
+        case K_PLAIN:
+        default:
+            f = 1.0;
+            break;
+        }
+        xn[i] = inverse ? x[i] * f : x[i] / f;
+    }
+}
+
+static void design_x(const mdl_engine_t *e, double *x)
+{
+    const mdl_engine_size_t *z = &e->size;
+    memset(x, 0, sizeof(double) * NX);
+    x[X_W2] = e->data.des_w2_kgps;
+    x[X_N1] = x[X_N2] = 1.0;
+    x[X_BPR] = e->data.des_bpr;
+    x[X_RF] = e->data.map_fan.des_beta;
+    x[X_RH] = e->data.map_hpc.des_beta;
+    x[X_PWFAN] = z->pw_fan_des_w;
+    x[X_PWHPC] = z->pw_hpc_des_w;
+    x[X_WF] = z->wf_des_kgps;
+    x[X_BH] = z->hpt_beta_des;
+    x[X_BL] = z->lpt_beta_des;
+    x[X_A8] = z->a8_des_m2;
+    for (int t = 0; t < T_COUNT; ++t) {
+        const mdl_station_t *s = &z->st_des[mdl_station_of_tear(t)];
+        x[XST(t, 0)] = s->w_kgps;
+        x[XST(t, 1)] = s->tt_k;
+        x[XST(t, 2)] = s->pt_pa;
+        x[XST(t, 3)] = s->far;
+    }
+}
+
+/* ---------------- point set-up and outputs ---------------- */
+static void set_boundary(mdl_engine_t *e, const mdl_engine_in_t *in)
+{
+    e->in = *in;
+    mdl_atmos_isa(in->alt_m, in->disa_k, &e->t_amb_k, &e->p_amb_pa);
+    mdl_freestream(e->t_amb_k, e->p_amb_pa, in->mach, &e->tt0_k, &e->pt0_pa, &e->v0_mps);
+    e->tt2_k = e->tt0_k;
+    e->pt2_pa = e->pt0_pa * mdl_inlet_recovery(&e->data, in->mach);
+}
+
+static void finish_outputs(mdl_engine_t *e, const double *x, mdl_engine_out_t *o)
+{
+    const mdl_engine_data_t *d = &e->data;
+    memset(o, 0, sizeof *o);
+    mdl_solver_outputs(e, x, o);
+    for (int t = 0; t < T_COUNT; ++t) {
+        mdl_station_t *s = &o->st[mdl_station_of_tear(t)];
+        s->w_kgps = x[XST(t, 0)];
+        s->tt_k = x[XST(t, 1)];
+        s->pt_pa = x[XST(t, 2)];
+        s->far = x[XST(t, 3)];
+    }
+    o->st[MDL_ST_0] = (mdl_station_t){x[X_W2], e->tt0_k, e->pt0_pa, 0.0};
+    o->st[MDL_ST_8] = o->st[MDL_ST_7];
+    o->n1_rpm = x[X_N1] * d->des_n1_rpm;
+    o->n2_rpm = x[X_N2] * d->des_n2_rpm;
+    o->n1_pct = 100.0 * o->n1_rpm / d->n1_ref_rpm;
+    o->n2_pct = 100.0 * o->n2_rpm / d->n2_ref_rpm;
+    o->n1c_pct = o->n1_pct / sqrt(e->tt2_k / 288.15);
+    o->n2c_pct = o->n2_pct / sqrt(o->st[MDL_ST_21].tt_k / 288.15);
+    o->opr = o->st[MDL_ST_3].pt_pa / o->st[MDL_ST_2].pt_pa;
+    o->ram_drag_n = x[X_W2] * e->v0_mps;
+    double rho = e->p_amb_pa / (mdl_gas_r(0.0) * e->t_amb_k);
+    double q = 0.5 * rho * e->v0_mps * e->v0_mps;
+    o->afterbody_drag_n = mdl_afterbody_drag(d, e->in.mach, q, o->a9_m2);
+    o->fn_n = o->fg_n - o->ram_drag_n - o->afterbody_drag_n;
+    o->wf_total_kgps = o->wf_kgps + o->wfr_kgps;
+    o->sfc_gpkns = o->fn_n > 1.0 ? 1e6 * o->wf_total_kgps / o->fn_n : 0.0;
+    o->pw_offtake_w = e->in.pw_offtake_w;
+    o->p_amb_pa = e->p_amb_pa;
+    o->t_amb_k = e->t_amb_k;
+    o->v0_mps = e->v0_mps;
+    o->limiter = e->in.mode == MDL_MODE_PLA ? e->lim_target : MDL_LIM_NONE;
+}
+
+/* ---------------- init ---------------- */
+
+int mdl_engine_init(mdl_engine_t *e, const mdl_engine_data_t *d, char *err, size_t err_len)
+{
+    memset(e, 0, sizeof *e);
+    e->data = *d;
+    if (size_engine(e, err, err_len) != 0) {
+        return -1;
+    }
+    if (mdl_solver_create(e, err, err_len) != 0) {
+        return -1;
+    }
+    e->guess = calloc(1, sizeof *e->guess);
+    if (!e->guess) {
+        snprintf(err, err_len, "engine: out of memory");
+        return -1;
+    }
+    /* design point through the solver: first numeric factorisation */
+    mdl_engine_in_t in;
+    mdl_engine_design_inputs(e, &in);
+    mdl_solve_status_t st;
+    mdl_engine_out_t out;
+    if (mdl_engine_solve_steady(e, &in, false, &out, &st) != 0) {
+        snprintf(err, err_len, "design point does not solve: %s", st.message);
+        return -1;
+    }
+    e->size.out_des = out;
+    e->size.fn_des_n = out.fn_n;
+    if (build_guess_table(e) != 0) {
+        snprintf(err, err_len, "guess table: no point converged");
+        return -1;
+    }
+    return 0;
+}
+
+void mdl_engine_free(mdl_engine_t *e)
+{
+    mdl_solver_destroy(e);
+    free(e->guess);
+    e->guess = NULL;
+}
+
+void mdl_engine_design_inputs(const mdl_engine_t *e, mdl_engine_in_t *in)
+{
+    memset(in, 0, sizeof *in);
+    in->alt_m = e->data.des_alt_m;
+    in->mach = e->data.des_mach;
+    in->disa_k = e->data.des_disa_k;
+    in->mode = MDL_MODE_HANDLES;
+    in->wf_kgps = e->size.wf_des_kgps;
+    in->wfr_kgps = 0.0;
+    in->vigv_deg = e->data.vigv_des_deg;
+    in->a8_m2 = e->size.a8_des_m2;
+    in->pw_offtake_w = e->data.pw_offtake_des_w;
+}
+
+/* ---------------- guess table ---------------- */
+static int seg_of(const double *ax, int n, double v, double *f)
+{
+    int i = 0;
+    while (i < n - 2 && v > ax[i + 1]) {
+        ++i;
+    }
+    double t = (v - ax[i]) / (ax[i + 1] - ax[i]);
+    *f = t < 0.0 ? 0.0 : (t > 1.0 ? 1.0 : t);
+    return i;
+}
+
+/* bilinear in (alt, Mach) at PLA node k; false when no corner is valid */
+static bool guess_at_node(const mdl_engine_t *e, double alt, double mach, int k, double *xn)
+{
+    const struct mdl_guess_table *g = e->guess;
+    double fa, fm;
+    int ia = seg_of(g_alt, G_NALT, alt, &fa), im = seg_of(g_mach, G_NMACH, mach, &fm);
+    double wsum = 0.0;
+    double acc[NX] = {0};
+    for (int a = 0; a < 2; ++a) {
+        for (int m = 0; m < 2; ++m) {
+            const guess_t *q = &g->g[ia + a][im + m][k];
+            double w = (a ? fa : 1.0 - fa) * (m ? fm : 1.0 - fm) + 1e-9;
+            if (!q->valid) {
+                continue;
+            }
+            wsum += w;
+            for (int i = 0; i < NX; ++i) {
+                acc[i] += w * q->xn[i];
+            }
+        }
+    }
+    if (wsum <= 0.0) {
+        return false;
+    }
+    for (int i = 0; i < NX; ++i) {
+        xn[i] = acc[i] / wsum;
+    }
+    return true;
+}
+
+static bool nearest_valid(const mdl_engine_t *e, double alt, double mach, int k, double *xn)
+{
+    const struct mdl_guess_table *g = e->guess;
+    double best = 1e30;
+    const guess_t *b = NULL;
+    for (int a = 0; a < G_NALT; ++a) {
+        for (int m = 0; m < G_NMACH; ++m) {
+            for (int p = 0; p < G_NPLA; ++p) {
+                const guess_t *q = &g->g[a][m][p];
+                double dd = pow((alt - g_alt[a]) / 5000.0, 2) + pow((mach - g_mach[m]) / 0.4, 2) +
+                            (p == k ? 0.0 : 0.5 + 0.1 * abs(p - k));
+                if (q->valid && dd < best) {
+                    best = dd;
+                    b = q;
+                }
+            }
+        }
+    }
+    if (!b) {
+        return false;
+    }
+    memcpy(xn, b->xn, sizeof(double) * NX);
+    return true;
+}
+
+static void guess_lookup(const mdl_engine_t *e, const mdl_engine_in_t *in, double *xn)
+{
+    const struct mdl_guess_table *g = e->guess;
+    if (in->mode == MDL_MODE_PLA) {
+        double fp;
+        int ip = seg_of(g->pla, G_NPLA, in->pla_deg, &fp);
+        double x0[NX], x1[NX];
+        bool v0 = guess_at_node(e, in->alt_m, in->mach, ip, x0);
+        bool v1 = guess_at_node(e, in->alt_m, in->mach, ip + 1, x1);
+        if (v0 && v1) {
+            for (int i = 0; i < NX; ++i) {
+                xn[i] = (1.0 - fp) * x0[i] + fp * x1[i];
+            }
+            return;
+        }
+        if (v0 || v1) {
+            memcpy(xn, v0 ? x0 : x1, sizeof x0);
+            return;
+        }
+        if (!nearest_valid(e, in->alt_m, in->mach, fp < 0.5 ? ip : ip + 1, xn)) {
+            design_x(e, xn);
+        }
+        return;
+    }
+    /* handles: interpolate along the PLA nodes by corrected main fuel flow */
+    double th = e->tt2_k / 288.15, de = e->pt2_pa / 101325.0;
+    double wfn = in->wf_kgps / (de * sqrt(th));
+    double xs[G_NPLA][NX];
+    bool ok[G_NPLA];
+    int n_dry = 4; /* nodes 0..3 are dry */
+    for (int k = 0; k < n_dry; ++k) {
+        ok[k] = guess_at_node(e, in->alt_m, in->mach, k, xs[k]);
+    }
+    int lo = -1, hi = -1;
+    for (int k = 0; k < n_dry; ++k) {
+        if (!ok[k]) {
+            continue;
+        }
+        if (xs[k][X_WF] <= wfn && (lo < 0 || xs[k][X_WF] > xs[lo][X_WF])) {
+            lo = k;
+        }
+        if (xs[k][X_WF] >= wfn && (hi < 0 || xs[k][X_WF] < xs[hi][X_WF])) {
+            hi = k;
+        }
+    }
+    if (lo >= 0 && hi >= 0 && hi != lo) {
+        double f = (wfn - xs[lo][X_WF]) / (xs[hi][X_WF] - xs[lo][X_WF]);
+        for (int i = 0; i < NX; ++i) {
+            xn[i] = (1.0 - f) * xs[lo][i] + f * xs[hi][i];
+        }
+    } else if (lo >= 0 || hi >= 0) {
+        memcpy(xn, xs[lo >= 0 ? lo : hi], sizeof(double) * NX);
+    } else if (!nearest_valid(e, in->alt_m, in->mach, 2, xn)) {
+        design_x(e, xn);
+    }
+}
+
+/* ---------------- steady-state point ---------------- */
+static int solve_current(mdl_engine_t *e, double *x, mdl_solve_status_t *st, int *iters)
+{
+    int rc = mdl_solver_newton(e, x, 60, 1e-10, st);
+    *iters += st->iterations;
+    return rc;
+}
+
+static int solve_pla(mdl_engine_t *e, double *x, mdl_solve_status_t *st, mdl_engine_out_t *out)
+{
+    const mdl_sched_t *s = &e->data.sched;
+    double pla = e->in.pla_deg;
+    e->far_rh_sched =
+        mdl_sched_rh_far(s, pla) * e->size.wfr_max_des_kgps / e->size.st_des[MDL_ST_6].w_kgps;
+    e->lim_target = MDL_LIM_N1DEM;
+    e->lim_value = mdl_sched_n1c_demand(s, pla);
+    e->a8_free = true;
+    double a8_lo = s->a8_min_frac * e->size.a8_des_m2, a8_hi = s->a8_max_frac * e->size.a8_des_m2;
+    int iters = 0, rc = -1;
+    for (int pass = 0; pass < 8; ++pass) {
+        rc = solve_current(e, x, st, &iters);
+        if (rc != 0) {
+            break;
+        }
+        finish_outputs(e, x, out);
+        const double tol = 1e-7;
+        double ex[8] = {0};
+        ex[MDL_LIM_N1MAX] = out->n1_pct / s->n1_max_pct - 1.0;
+        ex[MDL_LIM_N2MAX] = out->n2_pct / s->n2_max_pct - 1.0;
+        ex[MDL_LIM_TBT] = s->tbt_max_k > 0 ? out->tbt_k / s->tbt_max_k - 1.0 : -1.0;
+        ex[MDL_LIM_P3] = s->p3_max_pa > 0 ? out->p3_pa / s->p3_max_pa - 1.0 : -1.0;
+        int worst = 0;
+        double wv = tol;
+        for (int k = MDL_LIM_N1MAX; k <= MDL_LIM_P3; ++k) {
+            if (ex[k] > wv) {
+                wv = ex[k];
+                worst = k;
+            }
+        }
+        bool changed = false;
+        if (worst != 0) {
+            e->lim_target = (mdl_limiter_t)worst;
+            e->lim_value = worst == MDL_LIM_N1MAX   ? s->n1_max_pct
+                           : worst == MDL_LIM_N2MAX ? s->n2_max_pct
+                           : worst == MDL_LIM_TBT   ? s->tbt_max_k
+                                                    : s->p3_max_pa;
+            changed = true;
+        } else if (e->lim_target != MDL_LIM_N1DEM && e->lim_target != MDL_LIM_IDLE &&
+                   out->n1c_pct > mdl_sched_n1c_demand(s, pla) * (1.0 + tol)) {
+            /* limiter no longer needed: back to the N1 demand */
+            e->lim_target = MDL_LIM_N1DEM;
+            e->lim_value = mdl_sched_n1c_demand(s, pla);
+            changed = true;
+        } else if (e->lim_target != MDL_LIM_IDLE &&
+                   out->n2_pct < s->n2_idle_min_pct * (1.0 - tol)) {
+            e->lim_target = MDL_LIM_IDLE;
+            e->lim_value = s->n2_idle_min_pct;
+            changed = true;
+        }
+        if (e->a8_free && (x[X_A8] < a8_lo || x[X_A8] > a8_hi)) {
+            e->a8_free = false;
+            e->in.a8_m2 = x[X_A8] < a8_lo ? a8_lo : a8_hi;
+            changed = true;
+        }
+        if (!changed) {
+            break;
+        }
+    }
+    st->iterations = iters;
+    return rc;
+}
+
+int mdl_engine_solve_steady(mdl_engine_t *e, const mdl_engine_in_t *in, bool warm,
+                            mdl_engine_out_t *out, mdl_solve_status_t *st)
+{
+    double x[NX], xn[NX];
+    set_boundary(e, in);
+    e->lim_target = MDL_LIM_NONE;
+    e->a8_free = false;
+    if (warm && e->have_last) {
+        memcpy(xn, e->xn_last, sizeof xn);
+    } else if (e->use_guess_table) {
+        guess_lookup(e, in, xn);
+    } else {
+        design_x(e, x);
+        e->tt2_k = e->size.t2_des_k;
+        e->pt2_pa = e->size.st_des[MDL_ST_2].pt_pa;
+        normalise(e, x, xn, false);
+        set_boundary(e, in);
+    }
+    normalise(e, xn, x, true);
+    if (in->mode == MDL_MODE_HANDLES) {
+        x[X_WF] = in->wf_kgps;
+        x[X_A8] = in->a8_m2;
+    }
+    int rc;
+    if (in->mode == MDL_MODE_PLA) {
+        rc = solve_pla(e, x, st, out);
+    } else {
+        int iters = 0;
+        rc = solve_current(e, x, st, &iters);
+    }
+    finish_outputs(e, x, out);
+    for (int i = 0; i < NX; ++i) {
+        if (!isfinite(x[i])) {
+            rc = -1;
+            st->converged = false;
+            snprintf(st->message, sizeof st->message, "non-finite unknown %s",
+                     mdl_engine_unknown_name(i));
+            break;
+        }
+    }
+    if (rc == 0) {
+        normalise(e, x, e->xn_last, false);
+        e->have_last = true;
+    }
+    return rc;
+}
+
+static int build_guess_table(mdl_engine_t *e)
+{
+    struct mdl_guess_table *g = e->guess;
+    const mdl_sched_t *s = &e->data.sched;
+    double pi = s->pla_idle_deg, pd = s->pla_max_dry_deg;
+    g->pla[0] = pi;
+    g->pla[1] = pi + (pd - pi) / 3.0;
+    g->pla[2] = pi + 2.0 * (pd - pi) / 3.0;
+    g->pla[3] = pd;
+    g->pla[4] = s->pla_min_rh_deg;
+    g->pla[5] = s->pla_max_rh_deg;
+    e->use_guess_table = false;
+    int n_ok = 0;
+    double xn_start[NX];
+    memcpy(xn_start, e->xn_last, sizeof xn_start); /* the design point */
+    for (int a = 0; a < G_NALT; ++a) {
+        double xn_prev[NX];
+        memcpy(xn_prev, xn_start, sizeof xn_prev);
+        for (int m = 0; m < G_NMACH; ++m) {
+            mdl_engine_in_t in;
+            memset(&in, 0, sizeof in);
+            in.alt_m = g_alt[a];
+            in.mach = g_mach[m];
+            in.mode = MDL_MODE_PLA;
+            in.pw_offtake_w = e->data.pw_offtake_des_w;
+            mdl_engine_out_t out;
+            mdl_solve_status_t st;
+            /* max dry from the previous Mach number */
+            memcpy(e->xn_last, xn_prev, sizeof xn_prev);
+            e->have_last = true;
+            in.pla_deg = g->pla[3];
+            if (mdl_engine_solve_steady(e, &in, true, &out, &st) != 0) {
+                continue;
+            }
+            guess_t *q = &g->g[a][m][3];
+            memcpy(q->xn, e->xn_last, sizeof q->xn);
+            q->valid = true;
+            memcpy(xn_prev, e->xn_last, sizeof xn_prev);
+            if (m == 0) {
+                memcpy(xn_start, e->xn_last, sizeof xn_start);
+            }
+            ++n_ok;
+            for (int k = 2; k >= 0; --k) {
+                in.pla_deg = g->pla[k];
+                if (mdl_engine_solve_steady(e, &in, true, &out, &st) == 0) {
+                    memcpy(g->g[a][m][k].xn, e->xn_last, sizeof q->xn);
+                    g->g[a][m][k].valid = true;
+                    ++n_ok;
+                }
+            }
+            memcpy(e->xn_last, xn_prev, sizeof xn_prev);
+            for (int k = 4; k < G_NPLA; ++k) {
+                in.pla_deg = g->pla[k];
+                if (mdl_engine_solve_steady(e, &in, true, &out, &st) == 0) {
+                    memcpy(g->g[a][m][k].xn, e->xn_last, sizeof q->xn);
+                    g->g[a][m][k].valid = true;
+                    ++n_ok;
+                }
+            }
+        }
+    }
+    e->use_guess_table = true;
+    e->have_last = false;
+    return n_ok > 0 ? 0 : -1;
+}
+
+int mdl_engine_guess_table_valid(const mdl_engine_t *e, int *n_total)
+{
+    int n = 0;
+    for (int a = 0; a < G_NALT; ++a) {
+        for (int m = 0; m < G_NMACH; ++m) {
+            for (int p = 0; p < G_NPLA; ++p) {
+                n += e->guess->g[a][m][p].valid ? 1 : 0;
+            }
+        }
+    }
+    *n_total = G_NALT * G_NMACH * G_NPLA;
+    return n;
+}

@@ -1,0 +1,270 @@
+/*
+ * mdl_engine: thermodynamic model of a two-spool mixed-flow reheat turbofan
+ * (EJ200 class), component level, defined by an engine data file.
+ *
+ * Pure computation: no I/O, no clock, no globals that change.  All memory
+ * (KLU included) is obtained in mdl_engine_init(); mdl_engine_solve_steady()
+ * allocates nothing.  See docs/engine.md for the formulation.
+ */
+#ifndef MDL_ENGINE_H
+#define MDL_ENGINE_H
+
+#include <stdbool.h>
+#include <stddef.h>
+
+#define MDL_MAP_MAX_SPEED 20
+#define MDL_MAP_MAX_BETA  24
+#define MDL_MAX_BLEEDS    6
+#define MDL_TAB_MAX       16
+#define MDL_NAME_LEN      64
+
+/* ----- component map (compressor: beta = R-line; turbine: beta = map PR) ---- */
+typedef struct {
+    char name[MDL_NAME_LEN];
+    bool is_turbine;
+    int n_speed, n_beta;
+    double speed[MDL_MAP_MAX_SPEED];
+    double beta[MDL_MAP_MAX_BETA];
+    double wc[MDL_MAP_MAX_SPEED][MDL_MAP_MAX_BETA];  /* corrected flow (map units) */
+    double pr[MDL_MAP_MAX_SPEED][MDL_MAP_MAX_BETA];  /* compressors only */
+    double eff[MDL_MAP_MAX_SPEED][MDL_MAP_MAX_BETA]; /* isentropic efficiency */
+    double des_speed, des_beta;                      /* map design point */
+    double beta_stall;                               /* compressors: surge R-line */
+} mdl_map_t;
+
+/* scalars that place a map on the engine (computed at sizing) */
+typedef struct {
+    double s_speed; /* map speed per unit relative corrected speed */
+    double s_wc;    /* engine corrected flow (kg/s) per map unit */
+    double s_pr;    /* (PR-1) engine per (PR-1) map */
+    double s_eff;
+} mdl_map_scale_t;
+
+/* 1-D table, linear interpolation, end values held */
+typedef struct {
+    int n;
+    double x[MDL_TAB_MAX];
+    double y[MDL_TAB_MAX];
+} mdl_tab1_t;
+
+typedef enum {
+    MDL_BLEED_HPT_IN = 0,  /* returns ahead of the HPT rotor (NGV cooling): works in HPT */
+    MDL_BLEED_HPT_OUT = 1, /* returns behind the HPT rotor: works in the LPT */
+    MDL_BLEED_LPT_OUT = 2, /* returns behind the LPT: no turbine work */
+    MDL_BLEED_OVERBOARD = 3,
+    MDL_BLEED_NDEST = 4
+} mdl_bleed_dest_t;
+
+typedef struct {
+    char name[MDL_NAME_LEN];
+    double frac;   /* of HPC inlet flow */
+    double h_frac; /* extraction point: fraction of HPC enthalpy rise (0 inlet, 1 exit) */
+    mdl_bleed_dest_t dest;
+} mdl_bleed_def_t;
+
+/* Steady-state control schedules (the DECU's internal copy, shared source). */
+typedef struct {
+    double pla_idle_deg, pla_max_dry_deg, pla_min_rh_deg, pla_max_rh_deg;
+    mdl_tab1_t n1c_dem_pct; /* PLA deg -> corrected N1 demand, % (dry range) */
+    double n1_max_pct, n2_max_pct, tbt_max_k, p3_max_pa;
+    double n2_idle_min_pct;          /* idle floor: N2 mechanical % */
+    mdl_tab1_t vigv_deg;             /* corrected N1 % -> VIGV angle (deg, + closed) */
+    mdl_tab1_t fan_rline;            /* corrected N1 % -> fan R-line held by the nozzle */
+    double a8_min_frac, a8_max_frac; /* of design A8 */
+    mdl_tab1_t rh_far;               /* PLA deg (reheat range) -> reheat fuel / jet-pipe gas flow */
+} mdl_sched_t;
+
+/* Everything the data file gives. */
+typedef struct {
+    char name[MDL_NAME_LEN];
+    /* design point */
+    double des_alt_m, des_mach, des_disa_k;
+    double des_w2_kgps, des_bpr;
+    double des_fpr_byp, des_fpr_core, des_eta_fan_byp, des_eta_fan_core;
+    double des_hpc_pr, des_eta_hpc;
+    double des_t4_k; /* burner exit */
+    double des_t7_k; /* reheat exit at max reheat (sizes max A8 and the RH schedule) */
+    double des_eta_hpt, des_eta_lpt;
+    double des_n1_rpm, des_n2_rpm; /* mechanical speeds at the design point */
+    double n1_ref_rpm, n2_ref_rpm; /* 100 % speeds */
+    double des_m5, des_m6;         /* mixer core-side and exit Mach at design */
+    double vigv_des_deg;
+    /* losses */
+    double dp_inlet_duct;       /* engine intake duct dPt/Pt at design */
+    mdl_tab1_t intake_recovery; /* aircraft intake Pt2/Pt0 share vs Mach (subsonic part) */
+    double dp_bypass, dp_burner, dp_mixer, dp_rh_cold, dp_rh_hot;
+    double eta_burner_des, burner_load_exp, eta_burner_min;
+    double eta_rh_des;
+    double eta_mech_hp, eta_mech_lp;
+    double pw_offtake_des_w;
+    double lhv_jpkg;
+    /* VIGV effects per degree closed */
+    double vigv_dwc_per_deg, vigv_dpr_per_deg, vigv_deff_per_deg2;
+    /* nozzle and afterbody */
+    double cd8, cfg, a9_a8_max;
+    mdl_tab1_t afterbody_cd; /* Mach -> drag coefficient on afterbody_area */
+    double afterbody_area_m2;
+    /* turbine cooling effectiveness (blade temperature) */
+    double tbt_cool_eff;
+    /* bleeds */
+    int n_bleeds;
+    mdl_bleed_def_t bleeds[MDL_MAX_BLEEDS];
+    /* inertias (transient issue) */
+    double j_lp_kgm2, j_hp_kgm2;
+    /* maps */
+    mdl_map_t map_fan, map_hpc, map_hpt, map_lpt;
+    /* schedules */
+    mdl_sched_t sched;
+} mdl_engine_data_t;
+
+/* ----- a gas-path station ----- */
+typedef struct {
+    double w_kgps, tt_k, pt_pa, far;
+} mdl_station_t;
+
+typedef enum {
+    MDL_ST_0 = 0, /* free stream */
+    MDL_ST_2,     /* fan face */
+    MDL_ST_21,    /* fan core-side exit = HPC inlet */
+    MDL_ST_13,    /* fan bypass-side exit */
+    MDL_ST_16,    /* bypass duct exit (mixer bypass inlet) */
+    MDL_ST_3,     /* HPC exit after offtakes (burner inlet) */
+    MDL_ST_4,     /* burner exit */
+    MDL_ST_41,    /* HPT rotor inlet (NGV cooling mixed) */
+    MDL_ST_45,    /* HPT exit (rotor cooling mixed) = LPT inlet */
+    MDL_ST_5,     /* LPT exit incl. LPT cooling (mixer core inlet) */
+    MDL_ST_6,     /* mixer exit */
+    MDL_ST_7,     /* reheat exit */
+    MDL_ST_8,     /* nozzle throat */
+    MDL_ST_C1,    /* cooling to HPT inlet */
+    MDL_ST_C2,    /* cooling to HPT exit */
+    MDL_ST_C3,    /* cooling to LPT exit */
+    MDL_ST_COUNT
+} mdl_st_id_t;
+
+extern const char *const mdl_station_names[MDL_ST_COUNT];
+
+/* ----- operation ----- */
+typedef enum {
+    MDL_MODE_HANDLES = 0, /* open loop: wf, wfr, vigv, a8 given */
+    MDL_MODE_PLA = 1      /* steady-state control schedules from PLA */
+} mdl_op_mode_t;
+
+typedef struct {
+    double alt_m, mach, disa_k;
+    mdl_op_mode_t mode;
+    double pla_deg;
+    double wf_kgps, wfr_kgps, vigv_deg, a8_m2; /* handles */
+    double pw_offtake_w;                       /* HP power offtake (accessories) */
+} mdl_engine_in_t;
+
+typedef enum {
+    MDL_LIM_NONE = 0,
+    MDL_LIM_N1DEM,
+    MDL_LIM_N1MAX,
+    MDL_LIM_N2MAX,
+    MDL_LIM_TBT,
+    MDL_LIM_P3,
+    MDL_LIM_IDLE
+} mdl_limiter_t;
+
+typedef struct {
+    mdl_station_t st[MDL_ST_COUNT];
+    double n1_rpm, n2_rpm, n1_pct, n2_pct, n1c_pct, n2c_pct;
+    double fan_rline, fan_nc_map, fan_pr, fan_pr_core, fan_eff, fan_eff_core, fan_sm_pct,
+        fan_wc_kgps;
+    double hpc_rline, hpc_nc_map, hpc_pr, hpc_eff, hpc_sm_pct, hpc_wc_kgps;
+    double hpt_pr, hpt_eff, hpt_np_map, lpt_pr, lpt_eff, lpt_np_map;
+    double bpr, opr, vigv_deg, a8_m2, a9_m2;
+    double fg_n, ram_drag_n, afterbody_drag_n, fn_n;
+    double wf_kgps, wfr_kgps, wf_total_kgps, sfc_gpkns;
+    double tbt_k, t3_k, p3_pa, t41_k;
+    double pw_fan_w, pw_hpc_w, pw_hpt_w, pw_lpt_w, pw_offtake_w;
+    double eta_burner, eta_rh, nozzle_npr;
+    bool nozzle_choked;
+    double p_amb_pa, t_amb_k, v0_mps;
+    mdl_limiter_t limiter;
+} mdl_engine_out_t;
+
+/* ----- solver status ----- */
+typedef struct {
+    bool converged;
+    int iterations;      /* Newton iterations of the last solve */
+    int jac_refreshes;   /* Jacobian evaluations */
+    int passes;          /* component-equivalent full engine passes */
+    double max_resid;    /* scaled */
+    int worst_index;     /* residual index of the largest residual */
+    char worst_name[48]; /* e.g. "hpt.flow" */
+    char message[160];
+} mdl_solve_status_t;
+
+struct mdl_solver;
+struct mdl_guess_table;
+
+#define MDL_NX_MAX 72
+
+/* sized engine (design scalars) */
+typedef struct {
+    mdl_map_scale_t sc_fan, sc_hpc, sc_hpt, sc_lpt;
+    double fan_core_kpr, fan_core_keff; /* core side relative to bypass side */
+    double t2_des_k, t21_des_k, t41_des_k, t45_des_k;
+    double wc3_des, wc16_des, wc6_des; /* W sqrt(T)/P loss references */
+    double burner_load_des;
+    double a5_m2, a16_m2, a6_m2, a8_des_m2, a8_max_rh_m2;
+    double wf_des_kgps, wfr_max_des_kgps;
+    mdl_station_t st_des[MDL_ST_COUNT];
+    double pw_fan_des_w, pw_hpc_des_w;
+    double hpt_beta_des, lpt_beta_des;
+    double fn_des_n;
+    mdl_engine_out_t out_des;
+} mdl_engine_size_t;
+
+typedef struct {
+    mdl_engine_data_t data;
+    mdl_engine_size_t size;
+    struct mdl_solver *solver;
+    struct mdl_guess_table *guess;
+    /* operating context of the current evaluation */
+    mdl_engine_in_t in;
+    mdl_limiter_t lim_target;
+    double lim_value;
+    bool a8_free;        /* PLA mode: A8 holds the fan R-line */
+    double far_rh_sched; /* PLA mode reheat fuel ratio */
+    /* boundary (free stream, inlet) of the current point */
+    double p_amb_pa, t_amb_k, v0_mps, tt0_k, pt0_pa, tt2_k, pt2_pa;
+    /* last converged unknowns (warm start) */
+    double xn_last[MDL_NX_MAX]; /* normalised (corrected) unknowns */
+    bool use_guess_table;       /* false while the table itself is being built */
+    bool have_last;
+} mdl_engine_t;
+
+/* data defaults, then the loader (mdl_engine_data.c) fills a struct */
+void mdl_engine_data_defaults(mdl_engine_data_t *d);
+
+/* Size the engine from d (copied) and allocate the solver.  0 ok, <0 error
+ * with a message in err. */
+int mdl_engine_init(mdl_engine_t *e, const mdl_engine_data_t *d, char *err, size_t err_len);
+void mdl_engine_free(mdl_engine_t *e);
+
+/* Steady-state point.  warm: start from the last converged point, else from
+ * the guess table.  Returns 0 when converged. */
+int mdl_engine_solve_steady(mdl_engine_t *e, const mdl_engine_in_t *in, bool warm,
+                            mdl_engine_out_t *out, mdl_solve_status_t *st);
+
+/* Inputs that reproduce the design point (handles mode). */
+void mdl_engine_design_inputs(const mdl_engine_t *e, mdl_engine_in_t *in);
+
+/* ISA atmosphere with temperature deviation. */
+void mdl_atmos_isa(double alt_m, double disa_k, double *t_k, double *p_pa);
+
+/* Jacobian sparsity (for docs and tests). */
+int mdl_engine_jac_pattern(const mdl_engine_t *e, int *n, int *nnz, const int **ap, const int **ai);
+const char *mdl_engine_unknown_name(int i);
+const char *mdl_engine_residual_name(int i);
+int mdl_engine_n_unknowns(void);
+
+double mdl_tab1(const mdl_tab1_t *t, double x);
+/* guess-table cells that converged at init */
+int mdl_engine_guess_table_valid(const mdl_engine_t *e, int *n_total);
+
+#endif

@@ -1,0 +1,107 @@
+/*
+ * Internal interface of the engine component modules (one per physical part)
+ * and the map module.  Each component is a pure thermodynamic kernel on
+ * stations; the solver (mdl_engine_solver.c) wires them into blocks.
+ */
+#ifndef MDL_ENGINE_COMP_H
+#define MDL_ENGINE_COMP_H
+
+#include "mdl_engine.h"
+
+/* ---- maps (mdl_map.c) ---- */
+/* bilinear in (speed, beta), linear extrapolation outside the grid */
+void mdl_map_lookup(const mdl_map_t *m, double speed, double beta, double *wc, double *pr,
+                    double *eff);
+/* compressor: surge-line point (beta_stall) at a map speed */
+void mdl_map_surge(const mdl_map_t *m, double speed, double *wc, double *pr);
+double mdl_map_beta_min(const mdl_map_t *m);
+double mdl_map_beta_max(const mdl_map_t *m);
+
+/* ---- atmosphere and free stream (mdl_atmos.c) ---- */
+void mdl_freestream(double t_k, double p_pa, double mach, double *tt_k, double *pt_pa,
+                    double *v_mps);
+
+/* ---- inlet (mdl_inlet.c): Pt2/Pt0 ---- */
+double mdl_inlet_recovery(const mdl_engine_data_t *d, double mach);
+
+/* ---- compressor thermodynamics (mdl_compressor.c), used by fan and HPC ---- */
+typedef struct {
+    double w_kgps, tt_k, pt_pa, far; /* extracted stream, per destination */
+} mdl_bleed_out_t;
+/* Compress `in` by pr with efficiency eff.  Offtakes (fraction of inlet flow
+ * at fraction h_frac of the enthalpy rise) are gathered per destination
+ * (mass/energy weighted).  out: delivery after offtakes; returns shaft power. */
+double mdl_compressor_kernel(const mdl_station_t *in, double pr, double eff, int n_bleeds,
+                             const mdl_bleed_def_t *bl, mdl_station_t *out,
+                             mdl_station_t bleed_out[MDL_BLEED_NDEST]);
+
+/* ---- fan (mdl_fan.c) ---- */
+typedef struct {
+    double wmap_kgps, nc_map, wc_kgps, pr_byp, pr_core, eff_byp, eff_core, sm_pct, pw_w;
+    mdl_station_t core, byp;
+} mdl_fan_res_t;
+void mdl_fan_eval(const mdl_engine_t *e, const mdl_station_t *in, double n1_rel, double rline,
+                  double bpr, double vigv_deg, mdl_fan_res_t *r);
+
+/* ---- bypass duct (mdl_duct.c) ---- */
+void mdl_duct_kernel(const mdl_station_t *in, double dp_rel, mdl_station_t *out);
+double mdl_duct_loss(double dp_des, double wc_des, const mdl_station_t *in);
+
+/* ---- HPC (mdl_hpc.c) ---- */
+typedef struct {
+    double wmap_kgps, nc_map, wc_kgps, pr, eff, sm_pct, pw_w;
+    mdl_station_t out;
+    mdl_station_t bleed[MDL_BLEED_NDEST];
+} mdl_hpc_res_t;
+void mdl_hpc_eval(const mdl_engine_t *e, const mdl_station_t *in, double n2_rel, double rline,
+                  mdl_hpc_res_t *r);
+
+/* ---- burner (mdl_burner.c) ---- */
+double mdl_burner_efficiency(const mdl_engine_t *e, const mdl_station_t *in);
+double mdl_burner_loading(const mdl_station_t *in);
+void mdl_burner_kernel(const mdl_station_t *in, double wf_kgps, double eta, double lhv_jpkg,
+                       double dp_rel, mdl_station_t *out);
+
+/* ---- turbines (mdl_turbine.c) ---- */
+typedef struct {
+    double wmap_kgps, np_map, pr, eff, pw_w;
+    mdl_station_t rotor_in, out;
+} mdl_turb_res_t;
+void mdl_turbine_kernel(const mdl_station_t *in, const mdl_station_t *cool_in,
+                        const mdl_station_t *cool_out, double pr, double eff,
+                        mdl_station_t *rotor_in, mdl_station_t *out, double *pw_w);
+void mdl_turbine_eval(const mdl_engine_t *e, bool hp, const mdl_station_t *in,
+                      const mdl_station_t *cool_in, const mdl_station_t *cool_out, double n_rel,
+                      double beta, mdl_turb_res_t *r);
+/* mix two streams (mass, fuel, enthalpy), pressure of the first */
+void mdl_mix_streams(const mdl_station_t *a, const mdl_station_t *b, mdl_station_t *out);
+
+/* ---- mixer (mdl_mixer.c) ---- */
+/* static pressure of a stream through area a (constant-gamma at Tt); *mach out */
+double mdl_static_pressure(const mdl_station_t *s, double a_m2, double *mach);
+void mdl_mixer_kernel(const mdl_station_t *core, const mdl_station_t *byp, double a_core_m2,
+                      double a_byp_m2, double dp_rel, mdl_station_t *out, double *ps_core_pa,
+                      double *ps_byp_pa);
+
+/* ---- reheat (mdl_reheat.c) ---- */
+void mdl_reheat_kernel(const mdl_station_t *in, double wfr_kgps, double eta, double lhv_jpkg,
+                       double dp_cold, double dp_hot_des, double t_ratio_des, mdl_station_t *out);
+double mdl_reheat_eval(const mdl_engine_t *e, const mdl_station_t *in, double wfr_kgps,
+                       mdl_station_t *out);
+
+/* ---- nozzle and afterbody (mdl_nozzle.c) ---- */
+typedef struct {
+    double w_cap_kgps, fg_n, a9_m2, npr, v9_mps, p9_pa;
+    bool choked;
+} mdl_noz_res_t;
+void mdl_nozzle_kernel(const mdl_station_t *in, double a8_m2, double cd, double cfg,
+                       double a9_a8_max, double p_amb_pa, mdl_noz_res_t *r);
+double mdl_afterbody_drag(const mdl_engine_data_t *d, double mach, double q_pa, double a9_m2);
+
+/* ---- schedules (mdl_sched.c) ---- */
+double mdl_sched_n1c_demand(const mdl_sched_t *s, double pla_deg);
+double mdl_sched_vigv(const mdl_sched_t *s, double n1c_pct);
+double mdl_sched_fan_rline(const mdl_sched_t *s, double n1c_pct);
+double mdl_sched_rh_far(const mdl_sched_t *s, double pla_deg); /* 0 when dry */
+
+#endif

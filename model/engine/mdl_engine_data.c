@@ -1,0 +1,489 @@
+/* Engine data loader: libconfig parse into plain structs, with file:line:key
+ * diagnostics.  Only init-time code; nothing here runs per point. */
+#include "mdl_engine_data.h"
+
+#include <libconfig.h>
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+typedef struct {
+    const char *file;
+    char *err;
+    size_t len;
+    int failed;
+} ctx_t;
+
+static int fail(ctx_t *c, const config_setting_t *s, const char *path, const char *msg)
+{
+    if (!c->failed) {
+        int line = s ? (int)config_setting_source_line(s) : 0;
+        snprintf(c->err, c->len, "%s:%d: key '%s': %s", c->file, line, path, msg);
+    }
+    c->failed = 1;
+    return -1;
+}
+
+static void keypath(const config_setting_t *g, const char *key, char *out, size_t n)
+{
+    /* build "a.b.key" from the parents */
+    const char *names[16];
+    int k = 0;
+    for (const config_setting_t *p = g; p && k < 16; p = config_setting_parent(p)) {
+        const char *nm = config_setting_name(p);
+        if (nm) {
+            names[k++] = nm;
+        }
+    }
+    out[0] = '\0';
+    for (int i = k - 1; i >= 0; --i) {
+        strncat(out, names[i], n - strlen(out) - 1);
+        strncat(out, ".", n - strlen(out) - 1);
+    }
+    strncat(out, key, n - strlen(out) - 1);
+}
+
+static config_setting_t *group(ctx_t *c, const config_setting_t *g, const char *key)
+{
+    char p[160];
+    keypath(g, key, p, sizeof p);
+    config_setting_t *s = config_setting_get_member(g, key);
+    if (!s) {
+        fail(c, g, p, "missing group");
+        return NULL;
+    }
+    if (!config_setting_is_group(s)) {
+        fail(c, s, p, "must be a group { ... }");
+        return NULL;
+    }
+    return s;
+}
+
+/* number with range check; opt: absent keeps *v */
+static void num(ctx_t *c, const config_setting_t *g, const char *key, double *v, double lo,
+                double hi, int opt)
+{
+    char p[160];
+    if (!g || c->failed) {
+        return;
+    }
+    keypath(g, key, p, sizeof p);
+    config_setting_t *s = config_setting_get_member(g, key);
+    if (!s) {
+        if (!opt) {
+            fail(c, g, p, "missing");
+        }
+        return;
+    }
+    int t = config_setting_type(s);
+    if (t != CONFIG_TYPE_FLOAT && t != CONFIG_TYPE_INT && t != CONFIG_TYPE_INT64) {
+        fail(c, s, p, "must be a number");
+        return;
+    }
+    double x = config_setting_get_float(s);
+    if (!isfinite(x) || x < lo || x > hi) {
+        char m[120];
+        snprintf(m, sizeof m, "value %g outside [%g, %g]", x, lo, hi);
+        fail(c, s, p, m);
+        return;
+    }
+    *v = x;
+}
+
+static void str(ctx_t *c, const config_setting_t *g, const char *key, char *out, size_t n, int opt)
+{
+    char p[160];
+    if (!g || c->failed) {
+        return;
+    }
+    keypath(g, key, p, sizeof p);
+    config_setting_t *s = config_setting_get_member(g, key);
+    if (!s) {
+        if (!opt) {
+            fail(c, g, p, "missing");
+        }
+        return;
+    }
+    const char *v = config_setting_get_string(s);
+    if (!v) {
+        fail(c, s, p, "must be a string");
+        return;
+    }
+    snprintf(out, n, "%s", v);
+}
+
+/* numeric array into out[max]; returns count */
+static int arr(ctx_t *c, const config_setting_t *a, const char *p, double *out, int max, int min)
+{
+    if (!config_setting_is_array(a) && !config_setting_is_list(a)) {
+        fail(c, a, p, "must be an array [ ... ]");
+        return 0;
+    }
+    int n = config_setting_length(a);
+    if (n < min || n > max) {
+        char m[80];
+        snprintf(m, sizeof m, "%d values, need %d..%d", n, min, max);
+        fail(c, a, p, m);
+        return 0;
+    }
+    for (int i = 0; i < n; ++i) {
+        config_setting_t *e = config_setting_get_elem(a, (unsigned)i);
+        int t = config_setting_type(e);
+        if (t != CONFIG_TYPE_FLOAT && t != CONFIG_TYPE_INT && t != CONFIG_TYPE_INT64) {
+            fail(c, a, p, "array element is not a number");
+            return 0;
+        }
+        out[i] = config_setting_get_float(e);
+        if (!isfinite(out[i])) {
+            fail(c, a, p, "array element not finite");
+            return 0;
+        }
+    }
+    return n;
+}
+
+static int increasing(const double *x, int n)
+{
+    for (int i = 1; i < n; ++i) {
+        if (!(x[i] > x[i - 1])) {
+            return 0;
+        }
+    }
+    return 1;
+}
+
+/* table { <xkey> = [..]; <ykey> = [..]; } */
+static void tab(ctx_t *c, const config_setting_t *g, const char *key, const char *xk,
+                const char *yk, mdl_tab1_t *t, int opt)
+{
+    char p[160];
+    if (!g || c->failed) {
+        return;
+    }
+    keypath(g, key, p, sizeof p);
+    config_setting_t *s = config_setting_get_member(g, key);
+    if (!s) {
+        if (!opt) {
+            fail(c, g, p, "missing table");
+        }
+        return;
+    }
+    config_setting_t *xs = config_setting_get_member(s, xk), *ys = config_setting_get_member(s, yk);
+    if (!xs || !ys) {
+        char m[96];
+        snprintf(m, sizeof m, "table needs '%s' and '%s'", xk, yk);
+        fail(c, s, p, m);
+        return;
+    }
+    int nx = arr(c, xs, p, t->x, MDL_TAB_MAX, 1);
+    int ny = arr(c, ys, p, t->y, MDL_TAB_MAX, 1);
+    if (c->failed) {
+        return;
+    }
+    if (nx != ny) {
+        fail(c, s, p, "x and y arrays differ in length");
+        return;
+    }
+    if (!increasing(t->x, nx)) {
+        fail(c, xs, p, "x values must increase");
+        return;
+    }
+    t->n = nx;
+}
+
+static int open_cfg(config_t *cfg, const char *path, char *err, size_t len)
+{
+    config_init(cfg);
+    config_set_auto_convert(cfg, CONFIG_TRUE);
+    if (config_read_file(cfg, path) != CONFIG_TRUE) {
+        const char *f = config_error_file(cfg);
+        if (config_error_type(cfg) == CONFIG_ERR_FILE_IO) {
+            snprintf(err, len, "%s:0: cannot read file", path);
+        } else {
+            snprintf(err, len, "%s:%d: syntax error: %s", f ? f : path, config_error_line(cfg),
+                     config_error_text(cfg));
+        }
+        config_destroy(cfg);
+        return -1;
+    }
+    return 0;
+}
+
+static void dir_join(const char *base, const char *rel, char *out, size_t n)
+{
+    if (rel[0] == '/') {
+        snprintf(out, n, "%s", rel);
+        return;
+    }
+    const char *sl = strrchr(base, '/');
+    if (!sl) {
+        snprintf(out, n, "%s", rel);
+        return;
+    }
+    snprintf(out, n, "%.*s/%s", (int)(sl - base), base, rel);
+}
+
+int mdl_map_load(const char *path, mdl_map_t *m, char *err, size_t err_len)
+{
+    config_t cfg;
+    if (open_cfg(&cfg, path, err, err_len) != 0) {
+        return -1;
+    }
+    ctx_t c = {path, err, err_len, 0};
+    memset(m, 0, sizeof *m);
+    config_setting_t *root = config_root_setting(&cfg);
+    config_setting_t *g = group(&c, root, "map");
+    char kind[32] = "";
+    str(&c, g, "name", m->name, sizeof m->name, 0);
+    str(&c, g, "kind", kind, sizeof kind, 0);
+    if (!c.failed) {
+        if (strcmp(kind, "turbine") == 0) {
+            m->is_turbine = true;
+        } else if (strcmp(kind, "compressor") != 0) {
+            fail(&c, config_setting_get_member(g, "kind"), "map.kind",
+                 "must be \"compressor\" or \"turbine\"");
+        }
+    }
+    num(&c, g, "design_speed", &m->des_speed, 1e-6, 1e6, 0);
+    num(&c, g, "design_beta", &m->des_beta, -1e6, 1e6, 0);
+    if (!m->is_turbine) {
+        num(&c, g, "beta_stall", &m->beta_stall, -1e6, 1e6, 0);
+    }
+    if (!c.failed) {
+        config_setting_t *s = config_setting_get_member(g, "speed");
+        config_setting_t *b = config_setting_get_member(g, "beta");
+        if (!s || !b) {
+            fail(&c, g, s ? "map.beta" : "map.speed", "missing");
+        } else {
+            m->n_speed = arr(&c, s, "map.speed", m->speed, MDL_MAP_MAX_SPEED, 2);
+            m->n_beta = arr(&c, b, "map.beta", m->beta, MDL_MAP_MAX_BETA, 2);
+            if (!c.failed &&
+                (!increasing(m->speed, m->n_speed) || !increasing(m->beta, m->n_beta))) {
+                fail(&c, s, "map.speed/beta", "axis values must increase");
+            }
+        }
+    }
+    const char *tabs[3] = {"wc", "pr", "eff"};
+    for (int k = 0; k < 3 && !c.failed; ++k) {
+        if (k == 1 && m->is_turbine) {
+            continue;
+        }
+        char p[32];
+        snprintf(p, sizeof p, "map.%s", tabs[k]);
+        config_setting_t *t = config_setting_get_member(g, tabs[k]);
+        if (!t) {
+            fail(&c, g, p, "missing table");
+            break;
+        }
+        if (config_setting_length(t) != m->n_speed) {
+            fail(&c, t, p, "needs one row per speed");
+            break;
+        }
+        for (int i = 0; i < m->n_speed && !c.failed; ++i) {
+            double *row = k == 0 ? m->wc[i] : (k == 1 ? m->pr[i] : m->eff[i]);
+            config_setting_t *r = config_setting_get_elem(t, (unsigned)i);
+            int n = arr(&c, r, p, row, MDL_MAP_MAX_BETA, 1);
+            if (!c.failed && n != m->n_beta) {
+                fail(&c, r, p, "row length differs from beta axis");
+            }
+            for (int j = 0; j < n && !c.failed; ++j) {
+                if (!(row[j] > 0.0) || (k == 2 && row[j] > 1.0)) {
+                    fail(&c, r, p, k == 2 ? "efficiency must be in (0, 1]" : "value must be > 0");
+                }
+            }
+        }
+    }
+    if (!c.failed && (m->des_beta < m->beta[0] || m->des_beta > m->beta[m->n_beta - 1] ||
+                      m->des_speed < m->speed[0] || m->des_speed > m->speed[m->n_speed - 1])) {
+        fail(&c, g, "map.design_speed/design_beta", "design point outside the map");
+    }
+    config_destroy(&cfg);
+    return c.failed ? -1 : 0;
+}
+
+int mdl_sched_load(const char *path, mdl_sched_t *s, char *err, size_t err_len)
+{
+    config_t cfg;
+    if (open_cfg(&cfg, path, err, err_len) != 0) {
+        return -1;
+    }
+    ctx_t c = {path, err, err_len, 0};
+    memset(s, 0, sizeof *s);
+    config_setting_t *g = group(&c, config_root_setting(&cfg), "schedules");
+    num(&c, g, "pla_idle_deg", &s->pla_idle_deg, -10, 200, 0);
+    num(&c, g, "pla_max_dry_deg", &s->pla_max_dry_deg, -10, 200, 0);
+    num(&c, g, "pla_min_rh_deg", &s->pla_min_rh_deg, -10, 200, 0);
+    num(&c, g, "pla_max_rh_deg", &s->pla_max_rh_deg, -10, 200, 0);
+    if (!c.failed &&
+        !(s->pla_idle_deg < s->pla_max_dry_deg && s->pla_max_dry_deg < s->pla_min_rh_deg &&
+          s->pla_min_rh_deg < s->pla_max_rh_deg)) {
+        fail(&c, g, "schedules.pla_*", "need idle < max dry < min reheat < max reheat");
+    }
+    tab(&c, g, "n1c_demand", "pla_deg", "n1c_pct", &s->n1c_dem_pct, 0);
+    config_setting_t *l = g ? group(&c, g, "limits") : NULL;
+    num(&c, l, "n1_max_pct", &s->n1_max_pct, 10, 150, 0);
+    num(&c, l, "n2_max_pct", &s->n2_max_pct, 10, 150, 0);
+    num(&c, l, "tbt_max_k", &s->tbt_max_k, 0, 3000, 0);
+    num(&c, l, "p3_max_pa", &s->p3_max_pa, 0, 1e8, 0);
+    num(&c, l, "n2_idle_min_pct", &s->n2_idle_min_pct, 0, 100, 0);
+    tab(&c, g, "vigv", "n1c_pct", "vigv_deg", &s->vigv_deg, 0);
+    config_setting_t *nz = g ? group(&c, g, "nozzle") : NULL;
+    tab(&c, nz, "fan_rline", "n1c_pct", "rline", &s->fan_rline, 0);
+    num(&c, nz, "a8_min_frac", &s->a8_min_frac, 0.05, 5, 0);
+    num(&c, nz, "a8_max_frac", &s->a8_max_frac, 0.05, 5, 0);
+    tab(&c, g, "reheat_fuel", "pla_deg", "frac_of_max", &s->rh_far, 0);
+    config_destroy(&cfg);
+    return c.failed ? -1 : 0;
+}
+
+static int parse_dest(const char *v, mdl_bleed_dest_t *d)
+{
+    static const char *const names[MDL_BLEED_NDEST] = {"hpt_in", "hpt_out", "lpt_out", "overboard"};
+    for (int i = 0; i < MDL_BLEED_NDEST; ++i) {
+        if (strcmp(v, names[i]) == 0) {
+            *d = (mdl_bleed_dest_t)i;
+            return 0;
+        }
+    }
+    return -1;
+}
+
+int mdl_engine_data_load(const char *path, mdl_engine_data_t *d, char *err, size_t err_len)
+{
+    config_t cfg;
+    if (open_cfg(&cfg, path, err, err_len) != 0) {
+        return -1;
+    }
+    ctx_t c = {path, err, err_len, 0};
+    mdl_engine_data_defaults(d);
+    config_setting_t *e = group(&c, config_root_setting(&cfg), "engine");
+    str(&c, e, "name", d->name, sizeof d->name, 0);
+    char f_fan[256] = "", f_hpc[256] = "", f_hpt[256] = "", f_lpt[256] = "", f_sch[256] = "";
+    config_setting_t *mp = e ? group(&c, e, "maps") : NULL;
+    str(&c, mp, "fan", f_fan, sizeof f_fan, 0);
+    str(&c, mp, "hpc", f_hpc, sizeof f_hpc, 0);
+    str(&c, mp, "hpt", f_hpt, sizeof f_hpt, 0);
+    str(&c, mp, "lpt", f_lpt, sizeof f_lpt, 0);
+    str(&c, e, "schedules", f_sch, sizeof f_sch, 0);
+
+    config_setting_t *g = e ? group(&c, e, "design") : NULL;
+    num(&c, g, "alt_m", &d->des_alt_m, -500, 25000, 0);
+    num(&c, g, "mach", &d->des_mach, 0, 3, 0);
+    num(&c, g, "disa_k", &d->des_disa_k, -60, 60, 0);
+    num(&c, g, "w2_kgps", &d->des_w2_kgps, 0.1, 2000, 0);
+    num(&c, g, "bpr", &d->des_bpr, 0.01, 20, 0);
+    num(&c, g, "fpr_bypass", &d->des_fpr_byp, 1.01, 10, 0);
+    num(&c, g, "fpr_core", &d->des_fpr_core, 1.01, 10, 0);
+    num(&c, g, "eta_fan_bypass", &d->des_eta_fan_byp, 0.3, 1, 0);
+    num(&c, g, "eta_fan_core", &d->des_eta_fan_core, 0.3, 1, 0);
+    num(&c, g, "hpc_pr", &d->des_hpc_pr, 1.01, 40, 0);
+    num(&c, g, "eta_hpc", &d->des_eta_hpc, 0.3, 1, 0);
+    num(&c, g, "t4_k", &d->des_t4_k, 600, 2400, 0);
+    num(&c, g, "t7_k", &d->des_t7_k, 600, 2400, 0);
+    num(&c, g, "eta_hpt", &d->des_eta_hpt, 0.3, 1, 0);
+    num(&c, g, "eta_lpt", &d->des_eta_lpt, 0.3, 1, 0);
+    num(&c, g, "n1_rpm", &d->des_n1_rpm, 100, 100000, 0);
+    num(&c, g, "n2_rpm", &d->des_n2_rpm, 100, 100000, 0);
+    num(&c, g, "n1_ref_rpm", &d->n1_ref_rpm, 100, 100000, 0);
+    num(&c, g, "n2_ref_rpm", &d->n2_ref_rpm, 100, 100000, 0);
+    num(&c, g, "mixer_core_mach", &d->des_m5, 0.05, 0.8, 1);
+    num(&c, g, "vigv_deg", &d->vigv_des_deg, -30, 60, 1);
+    num(&c, g, "pw_offtake_w", &d->pw_offtake_des_w, 0, 1e7, 0);
+
+    config_setting_t *l = e ? group(&c, e, "losses") : NULL;
+    num(&c, l, "inlet_duct_dp", &d->dp_inlet_duct, 0, 0.3, 0);
+    tab(&c, l, "intake_recovery", "mach", "recovery", &d->intake_recovery, 1);
+    num(&c, l, "bypass_dp", &d->dp_bypass, 0, 0.3, 0);
+    num(&c, l, "burner_dp", &d->dp_burner, 0, 0.3, 0);
+    num(&c, l, "mixer_dp", &d->dp_mixer, 0, 0.3, 0);
+    num(&c, l, "reheat_cold_dp", &d->dp_rh_cold, 0, 0.3, 0);
+    num(&c, l, "reheat_hot_dp", &d->dp_rh_hot, 0, 0.3, 0);
+
+    config_setting_t *b = e ? group(&c, e, "burner") : NULL;
+    num(&c, b, "eta_design", &d->eta_burner_des, 0.5, 1, 0);
+    num(&c, b, "loading_exponent", &d->burner_load_exp, 0, 5, 1);
+    num(&c, b, "eta_min", &d->eta_burner_min, 0.05, 1, 1);
+    num(&c, b, "lhv_jpkg", &d->lhv_jpkg, 1e7, 1.5e8, 0);
+    config_setting_t *rh = e ? group(&c, e, "reheat") : NULL;
+    num(&c, rh, "eta", &d->eta_rh_des, 0.3, 1, 0);
+    config_setting_t *sh = e ? group(&c, e, "shafts") : NULL;
+    num(&c, sh, "eta_mech_hp", &d->eta_mech_hp, 0.5, 1, 0);
+    num(&c, sh, "eta_mech_lp", &d->eta_mech_lp, 0.5, 1, 0);
+    num(&c, sh, "j_lp_kgm2", &d->j_lp_kgm2, 1e-3, 1e3, 0);
+    num(&c, sh, "j_hp_kgm2", &d->j_hp_kgm2, 1e-3, 1e3, 0);
+    config_setting_t *vg = e ? group(&c, e, "vigv") : NULL;
+    num(&c, vg, "dwc_per_deg", &d->vigv_dwc_per_deg, -0.1, 0.1, 0);
+    num(&c, vg, "dpr_per_deg", &d->vigv_dpr_per_deg, -0.1, 0.1, 0);
+    num(&c, vg, "deff_per_deg2", &d->vigv_deff_per_deg2, 0, 0.01, 0);
+    config_setting_t *nz = e ? group(&c, e, "nozzle") : NULL;
+    num(&c, nz, "cd8", &d->cd8, 0.5, 1, 0);
+    num(&c, nz, "cfg", &d->cfg, 0.5, 1, 0);
+    num(&c, nz, "a9_a8_max", &d->a9_a8_max, 1, 5, 0);
+    config_setting_t *ab = e ? group(&c, e, "afterbody") : NULL;
+    num(&c, ab, "area_m2", &d->afterbody_area_m2, 0, 20, 0);
+    tab(&c, ab, "cd", "mach", "cd", &d->afterbody_cd, 0);
+    config_setting_t *tu = e ? group(&c, e, "turbine") : NULL;
+    num(&c, tu, "tbt_cooling_effectiveness", &d->tbt_cool_eff, 0, 1, 0);
+
+    config_setting_t *bl = e ? config_setting_get_member(e, "bleeds") : NULL;
+    if (!c.failed) {
+        if (!bl || !config_setting_is_list(bl)) {
+            fail(&c, bl ? bl : e, "engine.bleeds", "missing list ( { ... }, ... )");
+        } else {
+            int n = config_setting_length(bl);
+            if (n > MDL_MAX_BLEEDS) {
+                fail(&c, bl, "engine.bleeds", "too many bleeds (max 6)");
+            }
+            double total = 0.0;
+            for (int i = 0; i < n && !c.failed; ++i) {
+                config_setting_t *it = config_setting_get_elem(bl, (unsigned)i);
+                mdl_bleed_def_t *q = &d->bleeds[i];
+                char dest[32] = "";
+                str(&c, it, "name", q->name, sizeof q->name, 0);
+                num(&c, it, "frac", &q->frac, 0, 0.3, 0);
+                num(&c, it, "h_frac", &q->h_frac, 0, 1, 0);
+                str(&c, it, "dest", dest, sizeof dest, 0);
+                if (!c.failed && parse_dest(dest, &q->dest) != 0) {
+                    char p[96];
+                    snprintf(p, sizeof p, "engine.bleeds.[%d].dest", i);
+                    fail(&c, it, p, "must be hpt_in, hpt_out, lpt_out or overboard");
+                }
+                total += q->frac;
+            }
+            if (!c.failed && total > 0.4) {
+                fail(&c, bl, "engine.bleeds", "total offtake above 40 % of core flow");
+            }
+            d->n_bleeds = n;
+        }
+    }
+    config_destroy(&cfg);
+    if (c.failed) {
+        return -1;
+    }
+    char p[512];
+    dir_join(path, f_fan, p, sizeof p);
+    if (mdl_map_load(p, &d->map_fan, err, err_len) != 0) {
+        return -1;
+    }
+    dir_join(path, f_hpc, p, sizeof p);
+    if (mdl_map_load(p, &d->map_hpc, err, err_len) != 0) {
+        return -1;
+    }
+    dir_join(path, f_hpt, p, sizeof p);
+    if (mdl_map_load(p, &d->map_hpt, err, err_len) != 0) {
+        return -1;
+    }
+    dir_join(path, f_lpt, p, sizeof p);
+    if (mdl_map_load(p, &d->map_lpt, err, err_len) != 0) {
+        return -1;
+    }
+    if (d->map_fan.is_turbine || d->map_hpc.is_turbine || !d->map_hpt.is_turbine ||
+        !d->map_lpt.is_turbine) {
+        snprintf(err, err_len,
+                 "%s:0: key 'engine.maps': fan/hpc need compressor maps, hpt/lpt turbine maps",
+                 path);
+        return -1;
+    }
+    dir_join(path, f_sch, p, sizeof p);
+    return mdl_sched_load(p, &d->sched, err, err_len);
+}

@@ -1,0 +1,47 @@
+/* Internal: unknown/residual layout of the engine solver, shared by
+ * mdl_engine.c (sizing, operation) and mdl_engine_solver.c (Newton, KLU). */
+#ifndef MDL_ENGINE_INT_H
+#define MDL_ENGINE_INT_H
+
+#include "mdl_engine.h"
+
+/* scalar unknowns */
+enum {
+    X_W2 = 0,
+    X_N1,
+    X_BPR,
+    X_RF,
+    X_PWFAN,
+    X_N2,
+    X_RH,
+    X_PWHPC,
+    X_WF,
+    X_BH,
+    X_BL,
+    X_A8,
+    X_NSCALAR
+};
+/* torn stations (4 unknowns each: W, Tt, Pt, FAR) */
+enum { T_21 = 0, T_13, T_16, T_3, T_C1, T_C2, T_C3, T_4, T_45, T_5, T_6, T_7, T_COUNT };
+#define XST(t, k) (X_NSCALAR + 4 * (t) + (k))
+#define NX        (X_NSCALAR + 4 * T_COUNT)
+
+/* kind of an unknown, for scaling and normalisation */
+typedef enum { K_W, K_T, K_P, K_F, K_N, K_PW, K_WF, K_PLAIN } xkind_t;
+
+typedef struct {
+    /* filled by the output pass */
+    mdl_engine_out_t *out;
+} mdl_aux_t;
+
+int mdl_solver_create(mdl_engine_t *e, char *err, size_t err_len);
+void mdl_solver_destroy(mdl_engine_t *e);
+/* Newton from x (physical); x updated in place.  max_iter; tol on scaled residual. */
+int mdl_solver_newton(mdl_engine_t *e, double *x, int max_iter, double tol, mdl_solve_status_t *st);
+void mdl_solver_residual(mdl_engine_t *e, const double *x, double *r);
+void mdl_solver_outputs(mdl_engine_t *e, const double *x, mdl_engine_out_t *out);
+xkind_t mdl_solver_kind(int i);
+double mdl_solver_scale(const mdl_engine_t *e, int i);
+int mdl_station_of_tear(int t);
+
+#endif

@@ -1,0 +1,908 @@
+/*
+ * Engine matching solver: component blocks, fixed sparse Jacobian, KLU.
+ *
+ * Formulation (docs/engine.md): every component (block) reads only unknowns
+ * (its input group: upstream torn station W/Tt/Pt/FAR, its own map
+ * coordinate, its shaft speed, the power it must balance) and owns the
+ * residuals it produces (map-flow continuity, shaft balance, static-pressure
+ * balance, nozzle flow, and "computed exit station minus torn unknown").
+ * The Jacobian is therefore block sparse with a pattern fixed at init; a
+ * refresh perturbs each block's inputs and re-evaluates that block only.
+ * KLU: klu_analyze once at init, klu_factor once, klu_refactor afterwards.
+ */
+#include <klu.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "mdl_engine_comp.h"
+#include "mdl_engine_int.h"
+#include "mdl_gas.h"
+
+#define MAX_IN   24
+#define MAX_ROWS 20
+
+typedef void (*block_fn)(mdl_engine_t *e, const double *x, double *r, mdl_engine_out_t *out);
+
+typedef struct {
+    const char *name;
+    block_fn fn;
+    int n_in, in[MAX_IN];
+    int n_rows, rows[MAX_ROWS];
+} block_t;
+
+enum { B_FAN = 0, B_DUCT, B_HPC, B_BURN, B_HPT, B_LPT, B_MIX, B_RH, B_NOZ, B_CTL, B_COUNT };
+
+/* residual rows: named, numbered in block order */
+enum {
+    R_FAN_FLOW = 0,
+    R_FAN_PW,
+    R_ST21,
+    R_ST13 = R_ST21 + 4,
+    R_ST16 = R_ST13 + 4,
+    R_HPC_FLOW = R_ST16 + 4,
+    R_HPC_PW,
+    R_ST3,
+    R_C1 = R_ST3 + 4,
+    R_C2 = R_C1 + 4,
+    R_C3 = R_C2 + 4,
+    R_ST4 = R_C3 + 4,
+    R_HPT_FLOW = R_ST4 + 4,
+    R_HP_SHAFT,
+    R_ST45,
+    R_LPT_FLOW = R_ST45 + 4,
+    R_LP_SHAFT,
+    R_ST5,
+    R_MIX_PS = R_ST5 + 4,
+    R_ST6,
+    R_ST7 = R_ST6 + 4,
+    R_NOZ_FLOW = R_ST7 + 4,
+    R_CTL_WF,
+    R_CTL_A8,
+    R_COUNT
+};
+
+_Static_assert(R_COUNT == NX, "residual count must equal unknown count");
+
+struct mdl_solver {
+    block_t blk[B_COUNT];
+    int nnz;
+    int ap[NX + 1];
+    int ai[NX * NX];
+    double ax[NX * NX];
+    int pos[B_COUNT][MAX_IN][MAX_ROWS];
+    klu_symbolic *sym;
+    klu_numeric *num;
+    klu_common common;
+    double xs[NX], lo[NX], hi[NX], maxstep[NX];
+    double r[NX], rt[NX], dx[NX], xt[NX];
+    bool have_jac;
+    int refactor_count, factor_count;
+    char rname[NX][24];
+};
+
+static const char *const xname_scalar[X_NSCALAR] = {"w2",     "n1",       "bpr",       "fan_rline",
+                                                    "pw_fan", "n2",       "hpc_rline", "pw_hpc",
+                                                    "wf",     "hpt_beta", "lpt_beta",  "a8"};
+static const char *const tear_name[T_COUNT] = {"st21", "st13", "st16", "st3", "c1",  "c2",
+                                               "c3",   "st4",  "st45", "st5", "st6", "st7"};
+static const int tear_station[T_COUNT] = {MDL_ST_21, MDL_ST_13, MDL_ST_16, MDL_ST_3,
+                                          MDL_ST_C1, MDL_ST_C2, MDL_ST_C3, MDL_ST_4,
+                                          MDL_ST_45, MDL_ST_5,  MDL_ST_6,  MDL_ST_7};
+static const char *const comp_name[4] = {"W", "Tt", "Pt", "FAR"};
+
+int mdl_station_of_tear(int t)
+{
+    return tear_station[t];
+}
+
+int mdl_engine_n_unknowns(void)
+{
+    return NX;
+}
+
+const char *mdl_engine_unknown_name(int i)
+{
+    static char buf[NX][16];
+    if (i < 0 || i >= NX) {
+        return "?";
+    }
+    if (i < X_NSCALAR) {
+        return xname_scalar[i];
+    }
+    int t = (i - X_NSCALAR) / 4, k = (i - X_NSCALAR) % 4;
+    snprintf(buf[i], sizeof buf[i], "%s.%s", tear_name[t], comp_name[k]);
+    return buf[i];
+}
+
+xkind_t mdl_solver_kind(int i)
+{
+    switch (i) {
+    case X_W2:
+        return K_W;
+    case X_N1:
+    case X_N2:
+        return K_N;
+    case X_PWFAN:
+    case X_PWHPC:
+        return K_PW;
+    case X_WF:
+        return K_WF;
+    default:
+        break;
+    }
+    if (i < X_NSCALAR) {
+        return K_PLAIN;
+    }
+    static const xkind_t k4[4] = {K_W, K_T, K_P, K_F};
+    return k4[(i - X_NSCALAR) % 4];
+}
+
+double mdl_solver_scale(const mdl_engine_t *e, int i)
+{
+    const mdl_engine_size_t *s = &e->size;
+    switch (i) {
+    case X_W2:
+        return e->data.des_w2_kgps;
+    case X_N1:
+    case X_N2:
+    case X_BPR:
+    case X_RF:
+    case X_RH:
+    case X_BH:
+    case X_BL:
+        return 1.0;
+    case X_PWFAN:
+        return s->pw_fan_des_w;
+    case X_PWHPC:
+        return s->pw_hpc_des_w;
+    case X_WF:
+        return s->wf_des_kgps;
+    case X_A8:
+        return s->a8_des_m2;
+    default:
+        break;
+    }
+    int t = (i - X_NSCALAR) / 4, k = (i - X_NSCALAR) % 4;
+    const mdl_station_t *d = &s->st_des[tear_station[t]];
+    switch (k) {
+    case 0:
+        return d->w_kgps > 1e-6 ? d->w_kgps : e->data.des_w2_kgps * 0.01;
+    case 1:
+        return d->tt_k;
+    case 2:
+        return d->pt_pa;
+    default:
+        return 0.01;
+    }
+}
+
+/* ----- helpers ----- */
+static mdl_station_t xst(const double *x, int t)
+{
+    mdl_station_t s;
+    s.w_kgps = x[XST(t, 0)];
+    s.tt_k = x[XST(t, 1)];
+    s.pt_pa = x[XST(t, 2)];
+    s.far = x[XST(t, 3)];
+    return s;
+}
+
+static void rst(const mdl_engine_t *e, double *r, int row, const mdl_station_t *c, const double *x,
+                int t)
+{
+    r[row + 0] = (c->w_kgps - x[XST(t, 0)]) / mdl_solver_scale(e, XST(t, 0));
+    r[row + 1] = (c->tt_k - x[XST(t, 1)]) / mdl_solver_scale(e, XST(t, 1));
+    r[row + 2] = (c->pt_pa - x[XST(t, 2)]) / mdl_solver_scale(e, XST(t, 2));
+    r[row + 3] = (c->far - x[XST(t, 3)]) / 0.01;
+}
+
+static double fan_vigv(const mdl_engine_t *e, double n1_rel)
+{
+    if (e->in.mode == MDL_MODE_HANDLES) {
+        return e->in.vigv_deg;
+    }
+    double n1c = 100.0 * n1_rel * e->data.des_n1_rpm / e->data.n1_ref_rpm / sqrt(e->tt2_k / 288.15);
+    return mdl_sched_vigv(&e->data.sched, n1c);
+}
+
+/* ----- blocks ----- */
+static void blk_fan(mdl_engine_t *e, const double *x, double *r, mdl_engine_out_t *o)
+{
+    mdl_station_t in = {x[X_W2], e->tt2_k, e->pt2_pa, 0.0};
+    mdl_fan_res_t f;
+    double vigv = fan_vigv(e, x[X_N1]);
+    mdl_fan_eval(e, &in, x[X_N1], x[X_RF], x[X_BPR], vigv, &f);
+    r[R_FAN_FLOW] = (f.wmap_kgps - x[X_W2]) / e->data.des_w2_kgps;
+    r[R_FAN_PW] = (f.pw_w - x[X_PWFAN]) / e->size.pw_fan_des_w;
+    rst(e, r, R_ST21, &f.core, x, T_21);
+    rst(e, r, R_ST13, &f.byp, x, T_13);
+    if (o) {
+        o->st[MDL_ST_2] = in;
+        o->fan_rline = x[X_RF];
+        o->fan_nc_map = f.nc_map;
+        o->fan_pr = f.pr_byp;
+        o->fan_pr_core = f.pr_core;
+        o->fan_eff = f.eff_byp;
+        o->fan_eff_core = f.eff_core;
+        o->fan_sm_pct = f.sm_pct;
+        o->fan_wc_kgps = f.wc_kgps;
+        o->pw_fan_w = f.pw_w;
+        o->vigv_deg = vigv;
+        o->bpr = x[X_BPR];
+    }
+}
+
+static void blk_duct(mdl_engine_t *e, const double *x, double *r, mdl_engine_out_t *o)
+{
+    mdl_station_t in = xst(x, T_13), out;
+    mdl_duct_kernel(&in, mdl_duct_loss(e->data.dp_bypass, e->size.wc16_des, &in), &out);
+    rst(e, r, R_ST16, &out, x, T_16);
+    (void)o;
+}
+
+static void blk_hpc(mdl_engine_t *e, const double *x, double *r, mdl_engine_out_t *o)
+{
+    mdl_station_t in = xst(x, T_21);
+    mdl_hpc_res_t h;
+    mdl_hpc_eval(e, &in, x[X_N2], x[X_RH], &h);
+    r[R_HPC_FLOW] = (h.wmap_kgps - in.w_kgps) / e->size.st_des[MDL_ST_21].w_kgps;
+    r[R_HPC_PW] = (h.pw_w - x[X_PWHPC]) / e->size.pw_hpc_des_w;
+    rst(e, r, R_ST3, &h.out, x, T_3);
+    rst(e, r, R_C1, &h.bleed[MDL_BLEED_HPT_IN], x, T_C1);
+    rst(e, r, R_C2, &h.bleed[MDL_BLEED_HPT_OUT], x, T_C2);
+    rst(e, r, R_C3, &h.bleed[MDL_BLEED_LPT_OUT], x, T_C3);
+    if (o) {
+        o->hpc_rline = x[X_RH];
+        o->hpc_nc_map = h.nc_map;
+        o->hpc_pr = h.pr;
+        o->hpc_eff = h.eff;
+        o->hpc_sm_pct = h.sm_pct;
+        o->hpc_wc_kgps = h.wc_kgps;
+        o->pw_hpc_w = h.pw_w;
+        o->t3_k = h.out.tt_k;
+        o->p3_pa = h.out.pt_pa;
+    }
+}
+
+static void blk_burn(mdl_engine_t *e, const double *x, double *r, mdl_engine_out_t *o)
+{
+    mdl_station_t in = xst(x, T_3), out;
+    double eta = mdl_burner_efficiency(e, &in);
+    double wf = x[X_WF] > 0.0 ? x[X_WF] : 0.0;
+    mdl_burner_kernel(&in, wf, eta, e->data.lhv_jpkg,
+                      mdl_duct_loss(e->data.dp_burner, e->size.wc3_des, &in), &out);
+    rst(e, r, R_ST4, &out, x, T_4);
+    if (o) {
+        o->eta_burner = eta;
+        o->wf_kgps = wf;
+    }
+}
+
+static double tbt_of(const mdl_engine_t *e, const mdl_station_t *t41, const mdl_station_t *c1)
+{
+    return t41->tt_k - e->data.tbt_cool_eff * (t41->tt_k - c1->tt_k);
+}
+
+static void blk_hpt(mdl_engine_t *e, const double *x, double *r, mdl_engine_out_t *o)
+{
+    mdl_station_t in = xst(x, T_4), c1 = xst(x, T_C1), c2 = xst(x, T_C2);
+    mdl_turb_res_t t;
+    mdl_turbine_eval(e, true, &in, &c1, &c2, x[X_N2], x[X_BH], &t);
+    r[R_HPT_FLOW] = (t.wmap_kgps - t.rotor_in.w_kgps) / e->size.st_des[MDL_ST_41].w_kgps;
+    r[R_HP_SHAFT] =
+        (t.pw_w * e->data.eta_mech_hp - x[X_PWHPC] - e->in.pw_offtake_w) / e->size.pw_hpc_des_w;
+    rst(e, r, R_ST45, &t.out, x, T_45);
+    if (o) {
+        o->st[MDL_ST_41] = t.rotor_in;
+        o->t41_k = t.rotor_in.tt_k;
+        o->hpt_pr = t.pr;
+        o->hpt_eff = t.eff;
+        o->hpt_np_map = t.np_map;
+        o->pw_hpt_w = t.pw_w;
+        o->tbt_k = tbt_of(e, &t.rotor_in, &c1);
+    }
+}
+
+static void blk_lpt(mdl_engine_t *e, const double *x, double *r, mdl_engine_out_t *o)
+{
+    mdl_station_t in = xst(x, T_45), c3 = xst(x, T_C3);
+    mdl_station_t none = {0.0, in.tt_k, in.pt_pa, 0.0};
+    mdl_turb_res_t t;
+    mdl_turbine_eval(e, false, &in, &none, &c3, x[X_N1], x[X_BL], &t);
+    r[R_LPT_FLOW] = (t.wmap_kgps - t.rotor_in.w_kgps) / e->size.st_des[MDL_ST_45].w_kgps;
+    r[R_LP_SHAFT] = (t.pw_w * e->data.eta_mech_lp - x[X_PWFAN]) / e->size.pw_fan_des_w;
+    rst(e, r, R_ST5, &t.out, x, T_5);
+    if (o) {
+        o->lpt_pr = t.pr;
+        o->lpt_eff = t.eff;
+        o->lpt_np_map = t.np_map;
+        o->pw_lpt_w = t.pw_w;
+    }
+}
+
+static void blk_mix(mdl_engine_t *e, const double *x, double *r, mdl_engine_out_t *o)
+{
+    mdl_station_t c = xst(x, T_5), b = xst(x, T_16), m;
+    double psc, psb;
+    mdl_mixer_kernel(&c, &b, e->size.a5_m2, e->size.a16_m2, e->data.dp_mixer, &m, &psc, &psb);
+    r[R_MIX_PS] = (psc - psb) / e->size.st_des[MDL_ST_5].pt_pa;
+    rst(e, r, R_ST6, &m, x, T_6);
+    (void)o;
+}
+
+static double rh_fuel(const mdl_engine_t *e, const mdl_station_t *in)
+{
+    if (e->in.mode == MDL_MODE_HANDLES) {
+        return e->in.wfr_kgps > 0.0 ? e->in.wfr_kgps : 0.0;
+    }
+    return e->far_rh_sched * in->w_kgps;
+}
+
+static void blk_rh(mdl_engine_t *e, const double *x, double *r, mdl_engine_out_t *o)
+{
+    mdl_station_t in = xst(x, T_6), out;
+    double wfr = rh_fuel(e, &in);
+    double eta = mdl_reheat_eval(e, &in, wfr, &out);
+    rst(e, r, R_ST7, &out, x, T_7);
+    if (o) {
+        o->wfr_kgps = wfr;
+        o->eta_rh = eta;
+    }
+}
+
+static void blk_noz(mdl_engine_t *e, const double *x, double *r, mdl_engine_out_t *o)
+{
+    mdl_station_t in = xst(x, T_7);
+    mdl_noz_res_t n;
+    mdl_nozzle_kernel(&in, x[X_A8], e->data.cd8, e->data.cfg, e->data.a9_a8_max, e->p_amb_pa, &n);
+    r[R_NOZ_FLOW] = (n.w_cap_kgps - in.w_kgps) / e->size.st_des[MDL_ST_7].w_kgps;
+    if (o) {
+        o->st[MDL_ST_8] = in;
+        o->fg_n = n.fg_n;
+        o->a8_m2 = x[X_A8];
+        o->a9_m2 = n.a9_m2;
+        o->nozzle_npr = n.npr;
+        o->nozzle_choked = n.choked;
+    }
+}
+
+static void blk_ctl(mdl_engine_t *e, const double *x, double *r, mdl_engine_out_t *o)
+{
+    const mdl_engine_data_t *d = &e->data;
+    double n1_pct = 100.0 * x[X_N1] * d->des_n1_rpm / d->n1_ref_rpm;
+    double n2_pct = 100.0 * x[X_N2] * d->des_n2_rpm / d->n2_ref_rpm;
+    double n1c = n1_pct / sqrt(e->tt2_k / 288.15);
+    (void)o;
+    if (e->in.mode == MDL_MODE_HANDLES) {
+        r[R_CTL_WF] = (x[X_WF] - e->in.wf_kgps) / e->size.wf_des_kgps;
+        r[R_CTL_A8] = (x[X_A8] - e->in.a8_m2) / e->size.a8_des_m2;
+        return;
+    }
+    switch (e->lim_target) {
+    case MDL_LIM_N1MAX:
+        r[R_CTL_WF] = (n1_pct - e->lim_value) / 100.0;
+        break;
+    case MDL_LIM_N2MAX:
+    case MDL_LIM_IDLE:
+        r[R_CTL_WF] = (n2_pct - e->lim_value) / 100.0;
+        break;
+    case MDL_LIM_TBT: {
+        mdl_station_t s4 = xst(x, T_4), c1 = xst(x, T_C1), t41;
+        mdl_mix_streams(&s4, &c1, &t41);
+        r[R_CTL_WF] = (tbt_of(e, &t41, &c1) - e->lim_value) / 1000.0;
+        break;
+    }
+    case MDL_LIM_P3:
+        r[R_CTL_WF] = (x[XST(T_3, 2)] - e->lim_value) / e->size.st_des[MDL_ST_3].pt_pa;
+        break;
+    case MDL_LIM_N1DEM:
+    case MDL_LIM_NONE:
+    default:
+        r[R_CTL_WF] = (n1c - e->lim_value) / 100.0;
+        break;
+    }
+    if (e->a8_free) {
+        r[R_CTL_A8] = x[X_RF] - mdl_sched_fan_rline(&d->sched, n1c);
+    } else {
+        r[R_CTL_A8] = (x[X_A8] - e->in.a8_m2) / e->size.a8_des_m2;
+    }
+}
+
+/* ----- layout ----- */
+static void add_in(block_t *b, int j)
+{
+    b->in[b->n_in++] = j;
+}
+
+static void add_st_in(block_t *b, int t)
+{
+    for (int k = 0; k < 4; ++k) {
+        add_in(b, XST(t, k));
+    }
+}
+
+static void add_rows(block_t *b, int first, int n)
+{
+    for (int k = 0; k < n; ++k) {
+        b->rows[b->n_rows++] = first + k;
+    }
+}
+
+static void layout(struct mdl_solver *s)
+{
+    block_t *b;
+    memset(s->blk, 0, sizeof s->blk);
+    b = &s->blk[B_FAN];
+    b->name = "fan";
+    b->fn = blk_fan;
+    add_in(b, X_W2);
+    add_in(b, X_N1);
+    add_in(b, X_BPR);
+    add_in(b, X_RF);
+    add_in(b, X_PWFAN);
+    add_st_in(b, T_21);
+    add_st_in(b, T_13);
+    add_rows(b, R_FAN_FLOW, 10);
+
+    b = &s->blk[B_DUCT];
+    b->name = "duct";
+    b->fn = blk_duct;
+    add_st_in(b, T_13);
+    add_st_in(b, T_16);
+    add_rows(b, R_ST16, 4);
+
+    b = &s->blk[B_HPC];
+    b->name = "hpc";
+    b->fn = blk_hpc;
+    add_st_in(b, T_21);
+    add_in(b, X_N2);
+    add_in(b, X_RH);
+    add_in(b, X_PWHPC);
+    add_st_in(b, T_3);
+    add_st_in(b, T_C1);
+    add_st_in(b, T_C2);
+    add_st_in(b, T_C3);
+    add_rows(b, R_HPC_FLOW, 18);
+
+    b = &s->blk[B_BURN];
+    b->name = "burner";
+    b->fn = blk_burn;
+    add_st_in(b, T_3);
+    add_in(b, X_WF);
+    add_st_in(b, T_4);
+    add_rows(b, R_ST4, 4);
+
+    b = &s->blk[B_HPT];
+    b->name = "hpt";
+    b->fn = blk_hpt;
+    add_st_in(b, T_4);
+    add_st_in(b, T_C1);
+    add_st_in(b, T_C2);
+    add_in(b, X_N2);
+    add_in(b, X_BH);
+    add_in(b, X_PWHPC);
+    add_st_in(b, T_45);
+    add_rows(b, R_HPT_FLOW, 6);
+
+    b = &s->blk[B_LPT];
+    b->name = "lpt";
+    b->fn = blk_lpt;
+    add_st_in(b, T_45);
+    add_st_in(b, T_C3);
+    add_in(b, X_N1);
+    add_in(b, X_BL);
+    add_in(b, X_PWFAN);
+    add_st_in(b, T_5);
+    add_rows(b, R_LPT_FLOW, 6);
+
+    b = &s->blk[B_MIX];
+    b->name = "mixer";
+    b->fn = blk_mix;
+    add_st_in(b, T_5);
+    add_st_in(b, T_16);
+    add_st_in(b, T_6);
+    add_rows(b, R_MIX_PS, 5);
+
+    b = &s->blk[B_RH];
+    b->name = "reheat";
+    b->fn = blk_rh;
+    add_st_in(b, T_6);
+    add_st_in(b, T_7);
+    add_rows(b, R_ST7, 4);
+
+    b = &s->blk[B_NOZ];
+    b->name = "nozzle";
+    b->fn = blk_noz;
+    add_st_in(b, T_7);
+    add_in(b, X_A8);
+    add_rows(b, R_NOZ_FLOW, 1);
+
+    b = &s->blk[B_CTL];
+    b->name = "control";
+    b->fn = blk_ctl;
+    add_in(b, X_WF);
+    add_in(b, X_A8);
+    add_in(b, X_N1);
+    add_in(b, X_N2);
+    add_in(b, X_RF);
+    add_st_in(b, T_3);
+    add_st_in(b, T_4);
+    add_st_in(b, T_C1);
+    add_rows(b, R_CTL_WF, 2);
+}
+
+static void name_rows(struct mdl_solver *s)
+{
+    static const struct {
+        int row;
+        const char *name;
+    } fixed[] = {{R_FAN_FLOW, "fan.flow"},    {R_FAN_PW, "fan.power"},  {R_HPC_FLOW, "hpc.flow"},
+                 {R_HPC_PW, "hpc.power"},     {R_HPT_FLOW, "hpt.flow"}, {R_HP_SHAFT, "hp.shaft"},
+                 {R_LPT_FLOW, "lpt.flow"},    {R_LP_SHAFT, "lp.shaft"}, {R_MIX_PS, "mixer.ps"},
+                 {R_NOZ_FLOW, "nozzle.flow"}, {R_CTL_WF, "control.wf"}, {R_CTL_A8, "control.a8"}};
+    static const struct {
+        int row, tear;
+    } st[] = {{R_ST21, T_21}, {R_ST13, T_13}, {R_ST16, T_16}, {R_ST3, T_3},
+              {R_C1, T_C1},   {R_C2, T_C2},   {R_C3, T_C3},   {R_ST4, T_4},
+              {R_ST45, T_45}, {R_ST5, T_5},   {R_ST6, T_6},   {R_ST7, T_7}};
+    for (size_t i = 0; i < sizeof fixed / sizeof fixed[0]; ++i) {
+        snprintf(s->rname[fixed[i].row], sizeof s->rname[0], "%s", fixed[i].name);
+    }
+    for (size_t i = 0; i < sizeof st / sizeof st[0]; ++i) {
+        for (int k = 0; k < 4; ++k) {
+            snprintf(s->rname[st[i].row + k], sizeof s->rname[0], "%s.%s", tear_name[st[i].tear],
+                     comp_name[k]);
+        }
+    }
+}
+
+const char *mdl_engine_residual_name(int i)
+{
+    static struct mdl_solver names;
+    static bool done = false;
+    if (!done) {
+        name_rows(&names);
+        done = true;
+    }
+    return (i >= 0 && i < NX) ? names.rname[i] : "?";
+}
+
+static void build_pattern(struct mdl_solver *s)
+{
+    /* column j: rows of every block having j as an input (rows unique per block) */
+    int nnz = 0;
+    for (int j = 0; j < NX; ++j) {
+        s->ap[j] = nnz;
+        bool mark[NX] = {false};
+        for (int b = 0; b < B_COUNT; ++b) {
+            const block_t *bk = &s->blk[b];
+            for (int m = 0; m < bk->n_in; ++m) {
+                if (bk->in[m] == j) {
+                    for (int k = 0; k < bk->n_rows; ++k) {
+                        mark[bk->rows[k]] = true;
+                    }
+                }
+            }
+        }
+        for (int i = 0; i < NX; ++i) {
+            if (mark[i]) {
+                s->ai[nnz++] = i;
+            }
+        }
+    }
+    s->ap[NX] = nnz;
+    s->nnz = nnz;
+    for (int b = 0; b < B_COUNT; ++b) {
+        const block_t *bk = &s->blk[b];
+        for (int m = 0; m < bk->n_in; ++m) {
+            int j = bk->in[m];
+            for (int k = 0; k < bk->n_rows; ++k) {
+                int p = -1;
+                for (int q = s->ap[j]; q < s->ap[j + 1]; ++q) {
+                    if (s->ai[q] == bk->rows[k]) {
+                        p = q;
+                    }
+                }
+                s->pos[b][m][k] = p;
+            }
+        }
+    }
+}
+
+static void set_bounds(mdl_engine_t *e, struct mdl_solver *s)
+{
+    const mdl_engine_data_t *d = &e->data;
+    for (int i = 0; i < NX; ++i) {
+        s->xs[i] = mdl_solver_scale(e, i);
+        s->lo[i] = -1e30;
+        s->hi[i] = 1e30;
+        s->maxstep[i] = 0.5;
+        switch (mdl_solver_kind(i)) {
+        case K_W:
+            s->lo[i] = 0.0;
+            break;
+        case K_T:
+            s->lo[i] = 150.0;
+            s->hi[i] = 3000.0;
+            s->maxstep[i] = 0.3;
+            break;
+        case K_P:
+            s->lo[i] = 200.0;
+            s->maxstep[i] = 0.3;
+            break;
+        case K_F:
+            s->lo[i] = 0.0;
+            s->hi[i] = 0.12;
+            s->maxstep[i] = 2.0;
+            break;
+        default:
+            break;
+        }
+    }
+    s->lo[X_N1] = s->lo[X_N2] = 0.05;
+    s->hi[X_N1] = s->hi[X_N2] = 1.5;
+    s->maxstep[X_N1] = s->maxstep[X_N2] = 0.08;
+    s->lo[X_BPR] = 0.01;
+    s->hi[X_BPR] = 20.0;
+    s->maxstep[X_BPR] = 0.2;
+    s->lo[X_RF] = mdl_map_beta_min(&d->map_fan) - 0.6;
+    s->hi[X_RF] = mdl_map_beta_max(&d->map_fan) + 0.6;
+    s->lo[X_RH] = mdl_map_beta_min(&d->map_hpc) - 0.6;
+    s->hi[X_RH] = mdl_map_beta_max(&d->map_hpc) + 0.6;
+    s->maxstep[X_RF] = s->maxstep[X_RH] = 0.3;
+    s->lo[X_BH] = 1.0 + 0.005 / e->size.sc_hpt.s_pr;
+    s->hi[X_BH] = mdl_map_beta_max(&d->map_hpt) * 1.5;
+    s->lo[X_BL] = 1.0 + 0.005 / e->size.sc_lpt.s_pr;
+    s->hi[X_BL] = mdl_map_beta_max(&d->map_lpt) * 1.5;
+    s->maxstep[X_BH] = s->maxstep[X_BL] = 0.6;
+    s->lo[X_WF] = 0.0;
+    s->lo[X_A8] = 0.05 * e->size.a8_des_m2;
+    s->hi[X_A8] = 5.0 * e->size.a8_des_m2;
+    s->maxstep[X_A8] = 0.2;
+    s->maxstep[X_WF] = 0.3;
+}
+
+int mdl_solver_create(mdl_engine_t *e, char *err, size_t err_len)
+{
+    struct mdl_solver *s = calloc(1, sizeof *s);
+    if (!s) {
+        snprintf(err, err_len, "engine solver: out of memory");
+        return -1;
+    }
+    layout(s);
+    name_rows(s);
+    build_pattern(s);
+    set_bounds(e, s);
+    klu_defaults(&s->common);
+    s->sym = klu_analyze(NX, s->ap, s->ai, &s->common);
+    if (!s->sym) {
+        snprintf(err, err_len, "engine solver: klu_analyze failed (status %d)", s->common.status);
+        free(s);
+        return -1;
+    }
+    e->solver = s;
+    return 0;
+}
+
+void mdl_solver_destroy(mdl_engine_t *e)
+{
+    struct mdl_solver *s = e->solver;
+    if (!s) {
+        return;
+    }
+    if (s->num) {
+        klu_free_numeric(&s->num, &s->common);
+    }
+    if (s->sym) {
+        klu_free_symbolic(&s->sym, &s->common);
+    }
+    free(s);
+    e->solver = NULL;
+}
+
+int mdl_engine_jac_pattern(const mdl_engine_t *e, int *n, int *nnz, const int **ap, const int **ai)
+{
+    if (!e->solver) {
+        return -1;
+    }
+    *n = NX;
+    *nnz = e->solver->nnz;
+    *ap = e->solver->ap;
+    *ai = e->solver->ai;
+    return 0;
+}
+
+void mdl_solver_residual(mdl_engine_t *e, const double *x, double *r)
+{
+    struct mdl_solver *s = e->solver;
+    for (int b = 0; b < B_COUNT; ++b) {
+        s->blk[b].fn(e, x, r, NULL);
+    }
+}
+
+void mdl_solver_outputs(mdl_engine_t *e, const double *x, mdl_engine_out_t *out)
+{
+    struct mdl_solver *s = e->solver;
+    double r[NX];
+    for (int b = 0; b < B_COUNT; ++b) {
+        s->blk[b].fn(e, x, r, out);
+    }
+}
+
+/* finite-difference Jacobian, block by block, in scaled columns */
+static int jacobian(mdl_engine_t *e, double *x, const double *r0, int *passes_x100)
+{
+    struct mdl_solver *s = e->solver;
+    int evals = 0;
+    for (int b = 0; b < B_COUNT; ++b) {
+        block_t *bk = &s->blk[b];
+        for (int m = 0; m < bk->n_in; ++m) {
+            int j = bk->in[m];
+            double xj = x[j];
+            double h = 1e-7 * s->xs[j];
+            if (xj + h > s->hi[j]) {
+                h = -h;
+            }
+            x[j] = xj + h;
+            bk->fn(e, x, s->rt, NULL);
+            x[j] = xj;
+            ++evals;
+            for (int k = 0; k < bk->n_rows; ++k) {
+                int row = bk->rows[k];
+                s->ax[s->pos[b][m][k]] = (s->rt[row] - r0[row]) / h * s->xs[j];
+            }
+        }
+    }
+    *passes_x100 += evals * 100 / B_COUNT;
+    return 0;
+}
+
+static int factor(mdl_engine_t *e)
+{
+    struct mdl_solver *s = e->solver;
+    if (!s->num) {
+        s->num = klu_factor(s->ap, s->ai, s->ax, s->sym, &s->common);
+        s->factor_count++;
+        return s->num ? 0 : -1;
+    }
+    if (!klu_refactor(s->ap, s->ai, s->ax, s->sym, s->num, &s->common)) {
+        return -1;
+    }
+    s->refactor_count++;
+    klu_rcond(s->sym, s->num, &s->common);
+    if (s->common.rcond < 1e-13) {
+        /* pivots of the first factorisation no longer fit: factor afresh
+         * (allocates; counted, rare, see docs/engine.md) */
+        klu_free_numeric(&s->num, &s->common);
+        s->num = klu_factor(s->ap, s->ai, s->ax, s->sym, &s->common);
+        s->factor_count++;
+        return s->num ? 0 : -1;
+    }
+    return 0;
+}
+
+static double norm2(const double *r)
+{
+    double v = 0.0;
+    for (int i = 0; i < NX; ++i) {
+        v += r[i] * r[i];
+    }
+    return v;
+}
+
+static double norminf(const double *r, int *arg)
+{
+    double v = 0.0;
+    int a = 0;
+    for (int i = 0; i < NX; ++i) {
+        double q = fabs(r[i]);
+        if (!(q <= v)) { /* NaN counts as worst */
+            v = q;
+            a = i;
+        }
+    }
+    if (arg) {
+        *arg = a;
+    }
+    return v;
+}
+
+int mdl_solver_newton(mdl_engine_t *e, double *x, int max_iter, double tol, mdl_solve_status_t *st)
+{
+    struct mdl_solver *s = e->solver;
+    int passes_x100 = 0;
+    memset(st, 0, sizeof *st);
+    for (int i = 0; i < NX; ++i) {
+        if (x[i] < s->lo[i]) {
+            x[i] = s->lo[i];
+        }
+        if (x[i] > s->hi[i]) {
+            x[i] = s->hi[i];
+        }
+    }
+    mdl_solver_residual(e, x, s->r);
+    passes_x100 += 100;
+    double f = norm2(s->r);
+    bool refresh = true;
+    int it;
+    for (it = 0; it < max_iter; ++it) {
+        int worst;
+        double rinf = norminf(s->r, &worst);
+        st->max_resid = rinf;
+        st->worst_index = worst;
+        if (rinf < tol) {
+            st->converged = true;
+            break;
+        }
+        if (!isfinite(f)) {
+            break;
+        }
+        if (refresh) {
+            jacobian(e, x, s->r, &passes_x100);
+            st->jac_refreshes++;
+            if (factor(e) != 0) {
+                snprintf(st->message, sizeof st->message, "singular Jacobian (KLU status %d)",
+                         s->common.status);
+                break;
+            }
+        }
+        for (int i = 0; i < NX; ++i) {
+            s->dx[i] = -s->r[i];
+        }
+        klu_solve(s->sym, s->num, NX, 1, s->dx, &s->common);
+        /* step limit and bounds */
+        double alpha = 1.0;
+        for (int i = 0; i < NX; ++i) {
+            double d = s->dx[i] * s->xs[i];
+            s->dx[i] = d;
+            double lim = s->maxstep[i] * (fabs(x[i]) > s->xs[i] ? fabs(x[i]) : s->xs[i]);
+            if (fabs(d) * alpha > lim) {
+                alpha = lim / fabs(d);
+            }
+            if (d < 0.0 && x[i] + alpha * d < s->lo[i]) {
+                double a = 0.9 * (s->lo[i] - x[i]) / d;
+                alpha = a > 1e-6 ? a : (x[i] > s->lo[i] ? a : alpha);
+            }
+            if (d > 0.0 && x[i] + alpha * d > s->hi[i]) {
+                double a = 0.9 * (s->hi[i] - x[i]) / d;
+                alpha = a > 1e-6 ? a : alpha;
+            }
+        }
+        /* backtracking line search on ||r||^2 */
+        double fnew = f;
+        for (int ls = 0; ls < 8; ++ls) {
+            for (int i = 0; i < NX; ++i) {
+                double v = x[i] + alpha * s->dx[i];
+                s->xt[i] = v < s->lo[i] ? s->lo[i] : (v > s->hi[i] ? s->hi[i] : v);
+            }
+            mdl_solver_residual(e, s->xt, s->rt);
+            passes_x100 += 100;
+            fnew = norm2(s->rt);
+            if (isfinite(fnew) && fnew < (1.0 - 1e-4 * alpha) * f) {
+                break;
+            }
+            alpha *= 0.5;
+        }
+        if (!isfinite(fnew)) {
+            snprintf(st->message, sizeof st->message, "non-finite residual in line search");
+            break;
+        }
+        double ratio = sqrt(fnew / (f > 0.0 ? f : 1e-300));
+        memcpy(x, s->xt, sizeof(double) * NX);
+        memcpy(s->r, s->rt, sizeof(double) * NX);
+        f = fnew;
+        /* steady mode: chord steps while they contract well, else refresh */
+        refresh = !(ratio < 0.2 && alpha == 1.0);
+    }
+    st->iterations = it;
+    st->passes = passes_x100 / 100;
+    snprintf(st->worst_name, sizeof st->worst_name, "%s", s->rname[st->worst_index]);
+    if (!st->converged && st->message[0] == '\0') {
+        snprintf(st->message, sizeof st->message,
+                 "no convergence after %d iterations: largest residual %s = %.3e", it,
+                 s->rname[st->worst_index], st->max_resid);
+    }
+    return st->converged ? 0 : -1;
+}

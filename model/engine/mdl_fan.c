@@ -1,0 +1,51 @@
+/* Fan with variable inlet guide vanes.  The scaled map gives the bypass-side
+ * pressure ratio and efficiency; the core side (hub) differs by constant
+ * factors fixed at the design point.  Closing the VIGV (positive angle from
+ * the design setting) lowers corrected flow and pressure rise linearly and
+ * efficiency quadratically, and moves the surge line with the pressure rise. */
+#include <math.h>
+
+#include "mdl_engine_comp.h"
+
+void mdl_fan_eval(const mdl_engine_t *e, const mdl_station_t *in, double n1_rel, double rline,
+                  double bpr, double vigv_deg, mdl_fan_res_t *r)
+{
+    const mdl_engine_data_t *d = &e->data;
+    const mdl_map_scale_t *sc = &e->size.sc_fan;
+    double nc = n1_rel / sqrt(in->tt_k / e->size.t2_des_k);
+    double spd = nc * sc->s_speed;
+    double wc, pr, eff, wcs, prs;
+    mdl_map_lookup(&d->map_fan, spd, rline, &wc, &pr, &eff);
+    mdl_map_surge(&d->map_fan, spd, &wcs, &prs);
+    double dv = vigv_deg - d->vigv_des_deg;
+    double kw = 1.0 - d->vigv_dwc_per_deg * dv;
+    double kp = 1.0 - d->vigv_dpr_per_deg * dv;
+    wc *= kw;
+    wcs *= kw;
+    pr = 1.0 + (pr - 1.0) * kp;
+    prs = 1.0 + (prs - 1.0) * kp;
+    eff -= d->vigv_deff_per_deg2 * dv * dv;
+    r->nc_map = spd;
+    r->wc_kgps = sc->s_wc * wc;
+    r->wmap_kgps = r->wc_kgps * (in->pt_pa / 101325.0) / sqrt(in->tt_k / 288.15);
+    r->pr_byp = 1.0 + sc->s_pr * (pr - 1.0);
+    double pr_surge = 1.0 + sc->s_pr * (prs - 1.0);
+    r->eff_byp = sc->s_eff * eff;
+    if (r->eff_byp < 0.2) {
+        r->eff_byp = 0.2;
+    }
+    r->pr_core = 1.0 + e->size.fan_core_kpr * (r->pr_byp - 1.0);
+    r->eff_core = e->size.fan_core_keff * r->eff_byp;
+    if (r->pr_byp < 1.0001) {
+        r->pr_byp = 1.0001;
+    }
+    if (r->pr_core < 1.0001) {
+        r->pr_core = 1.0001;
+    }
+    r->sm_pct = 100.0 * ((pr_surge / r->pr_byp) * (wc / wcs) - 1.0);
+    mdl_station_t c = *in, b = *in;
+    c.w_kgps = in->w_kgps / (1.0 + bpr);
+    b.w_kgps = in->w_kgps * bpr / (1.0 + bpr);
+    r->pw_w = mdl_compressor_kernel(&c, r->pr_core, r->eff_core, 0, NULL, &r->core, NULL);
+    r->pw_w += mdl_compressor_kernel(&b, r->pr_byp, r->eff_byp, 0, NULL, &r->byp, NULL);
+}

@@ -1,0 +1,30 @@
+/* HP compressor with customer bleed and turbine cooling-air offtakes. */
+#include <math.h>
+
+#include "mdl_engine_comp.h"
+
+void mdl_hpc_eval(const mdl_engine_t *e, const mdl_station_t *in, double n2_rel, double rline,
+                  mdl_hpc_res_t *r)
+{
+    const mdl_engine_data_t *d = &e->data;
+    const mdl_map_scale_t *sc = &e->size.sc_hpc;
+    double nc = n2_rel / sqrt(in->tt_k / e->size.t21_des_k);
+    double spd = nc * sc->s_speed;
+    double wc, pr, eff, wcs, prs;
+    mdl_map_lookup(&d->map_hpc, spd, rline, &wc, &pr, &eff);
+    mdl_map_surge(&d->map_hpc, spd, &wcs, &prs);
+    r->nc_map = spd;
+    r->wc_kgps = sc->s_wc * wc;
+    r->wmap_kgps = r->wc_kgps * (in->pt_pa / 101325.0) / sqrt(in->tt_k / 288.15);
+    r->pr = 1.0 + sc->s_pr * (pr - 1.0);
+    if (r->pr < 1.0001) {
+        r->pr = 1.0001;
+    }
+    double pr_surge = 1.0 + sc->s_pr * (prs - 1.0);
+    r->eff = sc->s_eff * eff;
+    if (r->eff < 0.2) {
+        r->eff = 0.2;
+    }
+    r->sm_pct = 100.0 * ((pr_surge / r->pr) * (wc / wcs) - 1.0);
+    r->pw_w = mdl_compressor_kernel(in, r->pr, r->eff, d->n_bleeds, d->bleeds, &r->out, r->bleed);
+}

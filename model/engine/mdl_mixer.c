@@ -1,0 +1,89 @@
+/* Mixer: the core and bypass streams meet at equal static pressure (the
+ * matching condition), then mix in a constant-area duct: mass, energy and
+ * momentum (impulse W V + Ps A) are conserved; an extra total-pressure loss
+ * covers wall friction and incomplete mixing.  Static states use gamma
+ * evaluated at the stream's total temperature. */
+#include <math.h>
+
+#include "mdl_engine_comp.h"
+#include "mdl_gas.h"
+
+/* flow function q(M) = M (1 + (g-1)/2 M^2)^(-(g+1)/(2(g-1))) */
+static double qfun(double g, double m)
+{
+    return m * pow(1.0 + 0.5 * (g - 1.0) * m * m, -(g + 1.0) / (2.0 * (g - 1.0)));
+}
+
+static double mach_from_q(double g, double q)
+{
+    double qmax = qfun(g, 1.0);
+    if (q >= qmax) {
+        return 1.0;
+    }
+    double m = q < 0.3 ? q : 0.5;
+    for (int i = 0; i < 40; ++i) {
+        double f = qfun(g, m) - q;
+        double dm = 1e-7;
+        double df = (qfun(g, m + dm) - qfun(g, m - dm)) / (2 * dm);
+        double step = f / df;
+        m -= step;
+        if (m > 0.999999) {
+            m = 0.999999;
+        }
+        if (m < 1e-9) {
+            m = 1e-9;
+        }
+        if (fabs(step) < 1e-14) {
+            break;
+        }
+    }
+    return m;
+}
+
+double mdl_static_pressure(const mdl_station_t *s, double a_m2, double *mach)
+{
+    double g = mdl_gas_gamma(s->tt_k, s->far), r = mdl_gas_r(s->far);
+    double q = s->w_kgps * sqrt(r * s->tt_k / g) / (a_m2 * s->pt_pa);
+    double qmax = qfun(g, 1.0);
+    double m = mach_from_q(g, q);
+    double ps = s->pt_pa * pow(1.0 + 0.5 * (g - 1.0) * m * m, -g / (g - 1.0));
+    if (q > qmax) {
+        ps *= qmax / q; /* continuation beyond choking keeps the residual monotonic */
+    }
+    if (mach) {
+        *mach = m;
+    }
+    return ps;
+}
+
+void mdl_mixer_kernel(const mdl_station_t *core, const mdl_station_t *byp, double a_core_m2,
+                      double a_byp_m2, double dp_rel, mdl_station_t *out, double *ps_core_pa,
+                      double *ps_byp_pa)
+{
+    double mc, mb;
+    double psc = mdl_static_pressure(core, a_core_m2, &mc);
+    double psb = mdl_static_pressure(byp, a_byp_m2, &mb);
+    double gc = mdl_gas_gamma(core->tt_k, core->far), gb = mdl_gas_gamma(byp->tt_k, byp->far);
+    double imp = psc * a_core_m2 * (1.0 + gc * mc * mc) + psb * a_byp_m2 * (1.0 + gb * mb * mb);
+    mdl_station_t m;
+    mdl_mix_streams(core, byp, &m);
+    double a = a_core_m2 + a_byp_m2;
+    double g = mdl_gas_gamma(m.tt_k, m.far), r = mdl_gas_r(m.far);
+    /* G(M) = W sqrt(R Tt) / I = M sqrt(g (1 + (g-1)/2 M^2)) / (1 + g M^2) */
+    double target = m.w_kgps * sqrt(r * m.tt_k) / imp;
+    double lo = 0.0, hi = 1.0, mm = 0.5;
+    for (int i = 0; i < 60; ++i) {
+        mm = 0.5 * (lo + hi);
+        double gv = mm * sqrt(g * (1.0 + 0.5 * (g - 1.0) * mm * mm)) / (1.0 + g * mm * mm);
+        if (gv < target) {
+            lo = mm;
+        } else {
+            hi = mm;
+        }
+    }
+    double ps = imp / (a * (1.0 + g * mm * mm));
+    m.pt_pa = ps * pow(1.0 + 0.5 * (g - 1.0) * mm * mm, g / (g - 1.0)) * (1.0 - dp_rel);
+    *out = m;
+    *ps_core_pa = psc;
+    *ps_byp_pa = psb;
+}

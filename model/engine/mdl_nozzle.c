@@ -1,0 +1,89 @@
+/* Variable convergent-divergent nozzle and afterbody.
+ * Flow: throat area A8 with discharge coefficient, choked or not (gamma at Tt).
+ * Thrust: the divergent section follows the ideal expansion area ratio up to
+ * a9_a8_max; beyond it the jet leaves under-expanded with pressure thrust.
+ * Velocities come from the real-gas isentropic expansion; a gross-thrust
+ * coefficient covers friction and divergence.
+ * Afterbody: boat-tail drag q * A_ab * Cd(M) * (1 - A9/A_ab) (installation). */
+#include <math.h>
+
+#include "mdl_engine_comp.h"
+#include "mdl_gas.h"
+
+static double area_ratio(double g, double m)
+{
+    return pow((2.0 / (g + 1.0)) * (1.0 + 0.5 * (g - 1.0) * m * m), (g + 1.0) / (2.0 * (g - 1.0))) /
+           m;
+}
+
+static double v_expand(const mdl_station_t *in, double p_pa)
+{
+    double pr = in->pt_pa / p_pa;
+    if (pr <= 1.0) {
+        return 0.0;
+    }
+    double ts = mdl_gas_t_isentropic(in->tt_k, 1.0 / pr, in->far);
+    double dh = mdl_gas_h(in->tt_k, in->far) - mdl_gas_h(ts, in->far);
+    return dh > 0.0 ? sqrt(2.0 * dh) : 0.0;
+}
+
+void mdl_nozzle_kernel(const mdl_station_t *in, double a8_m2, double cd, double cfg,
+                       double a9_a8_max, double p_amb_pa, mdl_noz_res_t *r)
+{
+    double g = mdl_gas_gamma(in->tt_k, in->far), rg = mdl_gas_r(in->far);
+    double npr = in->pt_pa / p_amb_pa;
+    double crit = pow(0.5 * (g + 1.0), g / (g - 1.0));
+    double a8e = cd * a8_m2;
+    double base = a8e * in->pt_pa / sqrt(rg * in->tt_k);
+    r->npr = npr;
+    if (npr >= crit) {
+        r->choked = true;
+        r->w_cap_kgps = base * sqrt(g) * pow(2.0 / (g + 1.0), (g + 1.0) / (2.0 * (g - 1.0)));
+        double me = sqrt(2.0 / (g - 1.0) * (pow(npr, (g - 1.0) / g) - 1.0));
+        double ar = area_ratio(g, me);
+        if (ar <= a9_a8_max) {
+            r->a9_m2 = ar * a8_m2;
+            r->p9_pa = p_amb_pa;
+        } else {
+            /* supersonic Mach for a9_a8_max */
+            double lo = 1.0, hi = me;
+            for (int i = 0; i < 60; ++i) {
+                double mid = 0.5 * (lo + hi);
+                if (area_ratio(g, mid) < a9_a8_max) {
+                    lo = mid;
+                } else {
+                    hi = mid;
+                }
+            }
+            double m9 = 0.5 * (lo + hi);
+            r->a9_m2 = a9_a8_max * a8_m2;
+            r->p9_pa = in->pt_pa * pow(1.0 + 0.5 * (g - 1.0) * m9 * m9, -g / (g - 1.0));
+        }
+    } else {
+        r->choked = false;
+        double x = npr > 1.0 ? 1.0 / npr : 1.0;
+        double f = pow(x, 2.0 / g) - pow(x, (g + 1.0) / g);
+        double s = f > 0.0 ? sqrt(2.0 * g / (g - 1.0) * f) : 0.0;
+        /* below NPR 1 the flow reverses sign smoothly (keeps Newton continuous) */
+        if (npr < 1.0) {
+            s = -sqrt(2.0 * (1.0 - npr));
+        }
+        r->w_cap_kgps = base * s;
+        r->a9_m2 = a8_m2;
+        r->p9_pa = p_amb_pa;
+    }
+    r->v9_mps = v_expand(in, r->p9_pa);
+    r->fg_n = cfg * (in->w_kgps * r->v9_mps + (r->p9_pa - p_amb_pa) * r->a9_m2);
+}
+
+double mdl_afterbody_drag(const mdl_engine_data_t *d, double mach, double q_pa, double a9_m2)
+{
+    if (d->afterbody_area_m2 <= 0.0 || d->afterbody_cd.n == 0) {
+        return 0.0;
+    }
+    double f = 1.0 - a9_m2 / d->afterbody_area_m2;
+    if (f < 0.0) {
+        f = 0.0;
+    }
+    return q_pa * d->afterbody_area_m2 * mdl_tab1(&d->afterbody_cd, mach) * f;
+}

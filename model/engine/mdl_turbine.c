@@ -1,0 +1,68 @@
+/* HP and LP turbines: cooling air ahead of the rotor mixes in and does work,
+ * cooling air behind the rotor mixes in the exit; map in flow parameter and
+ * efficiency over (corrected speed, map pressure ratio). */
+#include <math.h>
+
+#include "mdl_engine_comp.h"
+#include "mdl_gas.h"
+
+void mdl_mix_streams(const mdl_station_t *a, const mdl_station_t *b, mdl_station_t *out)
+{
+    double w = a->w_kgps + b->w_kgps;
+    if (b->w_kgps <= 0.0) {
+        *out = *a;
+        return;
+    }
+    double fuel = mdl_gas_fuel_of(a->w_kgps, a->far) + mdl_gas_fuel_of(b->w_kgps, b->far);
+    double far = mdl_gas_far_of(w, fuel);
+    double h =
+        (a->w_kgps * mdl_gas_h(a->tt_k, a->far) + b->w_kgps * mdl_gas_h(b->tt_k, b->far)) / w;
+    out->w_kgps = w;
+    out->far = far;
+    out->tt_k = mdl_gas_t_from_h(h, far, a->tt_k);
+    out->pt_pa = a->pt_pa;
+}
+
+void mdl_turbine_kernel(const mdl_station_t *in, const mdl_station_t *cool_in,
+                        const mdl_station_t *cool_out, double pr, double eff,
+                        mdl_station_t *rotor_in, mdl_station_t *out, double *pw_w)
+{
+    mdl_mix_streams(in, cool_in, rotor_in);
+    double far = rotor_in->far;
+    double h_in = mdl_gas_h(rotor_in->tt_k, far);
+    double t_is = mdl_gas_t_isentropic(rotor_in->tt_k, 1.0 / pr, far);
+    double h_out = h_in - eff * (h_in - mdl_gas_h(t_is, far));
+    mdl_station_t ro;
+    ro.w_kgps = rotor_in->w_kgps;
+    ro.far = far;
+    ro.tt_k = mdl_gas_t_from_h(h_out, far, t_is);
+    ro.pt_pa = rotor_in->pt_pa / pr;
+    *pw_w = rotor_in->w_kgps * (h_in - h_out);
+    mdl_mix_streams(&ro, cool_out, out);
+}
+
+void mdl_turbine_eval(const mdl_engine_t *e, bool hp, const mdl_station_t *in,
+                      const mdl_station_t *cool_in, const mdl_station_t *cool_out, double n_rel,
+                      double beta, mdl_turb_res_t *r)
+{
+    const mdl_map_t *m = hp ? &e->data.map_hpt : &e->data.map_lpt;
+    const mdl_map_scale_t *sc = hp ? &e->size.sc_hpt : &e->size.sc_lpt;
+    double t_des = hp ? e->size.t41_des_k : e->size.t45_des_k;
+    mdl_mix_streams(in, cool_in, &r->rotor_in);
+    double np = n_rel / sqrt(r->rotor_in.tt_k / t_des);
+    double spd = np * sc->s_speed;
+    double wp, eff;
+    mdl_map_lookup(m, spd, beta, &wp, NULL, &eff);
+    r->np_map = spd;
+    r->wmap_kgps = sc->s_wc * wp * (r->rotor_in.pt_pa / 101325.0) / sqrt(r->rotor_in.tt_k / 288.15);
+    r->pr = 1.0 + sc->s_pr * (beta - 1.0);
+    if (r->pr < 1.0001) {
+        r->pr = 1.0001;
+    }
+    r->eff = sc->s_eff * eff;
+    if (r->eff < 0.2) {
+        r->eff = 0.2;
+    }
+    mdl_station_t ri;
+    mdl_turbine_kernel(in, cool_in, cool_out, r->pr, r->eff, &ri, &r->out, &r->pw_w);
+}

@@ -1,0 +1,398 @@
+/*
+ * pssm_deck: steady-state customer-deck tool for the PSSM engine model.
+ *
+ *   pssm_deck [-e ENGINE.cfg] design [--json]
+ *   pssm_deck [-e ENGINE.cfg] point --alt M --mach M [--disa K]
+ *             (--pla DEG | --wf KGPS [--wfr KGPS] [--vigv DEG] [--a8 M2]) [--json]
+ *   pssm_deck [-e ENGINE.cfg] sweep -o OUTDIR     (CSV + gnuplot PNGs)
+ *
+ * JSON keys (SI units) are documented in docs/engine.md.
+ */
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+
+#include "mdl_engine.h"
+#include "mdl_engine_data.h"
+
+static const char *lim_name(mdl_limiter_t l)
+{
+    switch (l) {
+    case MDL_LIM_N1DEM:
+        return "n1_demand";
+    case MDL_LIM_N1MAX:
+        return "n1_max";
+    case MDL_LIM_N2MAX:
+        return "n2_max";
+    case MDL_LIM_TBT:
+        return "tbt_max";
+    case MDL_LIM_P3:
+        return "p3_max";
+    case MDL_LIM_IDLE:
+        return "idle_n2_min";
+    case MDL_LIM_NONE:
+    default:
+        return "open_loop";
+    }
+}
+
+static void print_table(const mdl_engine_t *e, const mdl_engine_in_t *in, const mdl_engine_out_t *o,
+                        const mdl_solve_status_t *st)
+{
+    printf("engine %s   alt %.0f m  Mach %.3f  dISA %+.1f K   %s", e->data.name, in->alt_m,
+           in->mach, in->disa_k, in->mode == MDL_MODE_PLA ? "PLA" : "handles");
+    if (in->mode == MDL_MODE_PLA) {
+        printf(" %.1f deg (active: %s)", in->pla_deg, lim_name(o->limiter));
+    }
+    printf("\nconverged %s in %d iterations, %d Jacobians, max residual %.2e (%s)\n",
+           st->converged ? "yes" : "NO", st->iterations, st->jac_refreshes, st->max_resid,
+           st->worst_name);
+    printf("\n station     W kg/s      Tt K       Pt kPa      FAR\n");
+    for (int i = 0; i < MDL_ST_COUNT; ++i) {
+        const mdl_station_t *s = &o->st[i];
+        printf(" %-6s %10.3f %10.2f %11.3f %9.5f\n", mdl_station_names[i], s->w_kgps, s->tt_k,
+               s->pt_pa / 1000.0, s->far);
+    }
+    printf("\n N1 %.0f rpm %.2f %% (corr %.2f %%)   N2 %.0f rpm %.2f %% (corr %.2f %%)\n",
+           o->n1_rpm, o->n1_pct, o->n1c_pct, o->n2_rpm, o->n2_pct, o->n2c_pct);
+    printf(" fan: R-line %.3f Nc(map) %.3f PR %.3f (core %.3f) eff %.4f (core %.4f) SM %.1f %% "
+           "Wc %.2f kg/s VIGV %.1f deg\n",
+           o->fan_rline, o->fan_nc_map, o->fan_pr, o->fan_pr_core, o->fan_eff, o->fan_eff_core,
+           o->fan_sm_pct, o->fan_wc_kgps, o->vigv_deg);
+    printf(" HPC: R-line %.3f Nc(map) %.3f PR %.3f eff %.4f SM %.1f %% Wc %.2f kg/s\n",
+           o->hpc_rline, o->hpc_nc_map, o->hpc_pr, o->hpc_eff, o->hpc_sm_pct, o->hpc_wc_kgps);
+    printf(" HPT: PR %.3f eff %.4f Np(map) %.1f   LPT: PR %.3f eff %.4f Np(map) %.1f\n", o->hpt_pr,
+           o->hpt_eff, o->hpt_np_map, o->lpt_pr, o->lpt_eff, o->lpt_np_map);
+    printf(" BPR %.4f  OPR %.3f  T3 %.1f K  P3 %.1f kPa  T41 %.1f K  TBT %.1f K\n", o->bpr, o->opr,
+           o->t3_k, o->p3_pa / 1000.0, o->t41_k, o->tbt_k);
+    printf(" burner eta %.4f  reheat eta %.3f  A8 %.4f m2  A9 %.4f m2  NPR %.3f %s\n",
+           o->eta_burner, o->eta_rh, o->a8_m2, o->a9_m2, o->nozzle_npr,
+           o->nozzle_choked ? "choked" : "unchoked");
+    printf(" WF %.4f kg/s  WFR %.4f kg/s  total %.4f kg/s\n", o->wf_kgps, o->wfr_kgps,
+           o->wf_total_kgps);
+    printf(" FG %.3f kN  ram drag %.3f kN  afterbody %.3f kN  FN %.3f kN  SFC %.3f g/(kN s)\n",
+           o->fg_n / 1e3, o->ram_drag_n / 1e3, o->afterbody_drag_n / 1e3, o->fn_n / 1e3,
+           o->sfc_gpkns);
+    if (!st->converged) {
+        printf(" NOT CONVERGED: %s\n", st->message);
+    }
+}
+
+static void print_json(const mdl_engine_t *e, const mdl_engine_in_t *in, const mdl_engine_out_t *o,
+                       const mdl_solve_status_t *st)
+{
+    printf("{\"engine\":\"%s\",\"alt_m\":%.6g,\"mach\":%.6g,\"disa_k\":%.6g,", e->data.name,
+           in->alt_m, in->mach, in->disa_k);
+    printf("\"mode\":\"%s\",\"pla_deg\":%.6g,\"limiter\":\"%s\",",
+           in->mode == MDL_MODE_PLA ? "pla" : "handles", in->pla_deg, lim_name(o->limiter));
+    printf("\"converged\":%s,\"iterations\":%d,\"max_residual\":%.3e,\"worst_residual\":\"%s\",",
+           st->converged ? "true" : "false", st->iterations, st->max_resid, st->worst_name);
+    printf("\"stations\":{");
+    for (int i = 0; i < MDL_ST_COUNT; ++i) {
+        const mdl_station_t *s = &o->st[i];
+        printf("%s\"%s\":{\"w_kgps\":%.9g,\"tt_k\":%.9g,\"pt_pa\":%.9g,\"far\":%.9g}", i ? "," : "",
+               mdl_station_names[i], s->w_kgps, s->tt_k, s->pt_pa, s->far);
+    }
+    printf("},");
+#define J(k, v) printf("\"%s\":%.9g,", k, (double)(v))
+    J("n1_rpm", o->n1_rpm);
+    J("n2_rpm", o->n2_rpm);
+    J("n1_pct", o->n1_pct);
+    J("n2_pct", o->n2_pct);
+    J("n1c_pct", o->n1c_pct);
+    J("n2c_pct", o->n2c_pct);
+    J("fan_rline", o->fan_rline);
+    J("fan_nc_map", o->fan_nc_map);
+    J("fan_pr", o->fan_pr);
+    J("fan_pr_core", o->fan_pr_core);
+    J("fan_eff", o->fan_eff);
+    J("fan_eff_core", o->fan_eff_core);
+    J("fan_sm_pct", o->fan_sm_pct);
+    J("fan_wc_kgps", o->fan_wc_kgps);
+    J("hpc_rline", o->hpc_rline);
+    J("hpc_nc_map", o->hpc_nc_map);
+    J("hpc_pr", o->hpc_pr);
+    J("hpc_eff", o->hpc_eff);
+    J("hpc_sm_pct", o->hpc_sm_pct);
+    J("hpc_wc_kgps", o->hpc_wc_kgps);
+    J("hpt_pr", o->hpt_pr);
+    J("hpt_eff", o->hpt_eff);
+    J("lpt_pr", o->lpt_pr);
+    J("lpt_eff", o->lpt_eff);
+    J("bpr", o->bpr);
+    J("opr", o->opr);
+    J("vigv_deg", o->vigv_deg);
+    J("a8_m2", o->a8_m2);
+    J("a9_m2", o->a9_m2);
+    J("fg_n", o->fg_n);
+    J("ram_drag_n", o->ram_drag_n);
+    J("afterbody_drag_n", o->afterbody_drag_n);
+    J("fn_n", o->fn_n);
+    J("wf_kgps", o->wf_kgps);
+    J("wfr_kgps", o->wfr_kgps);
+    J("wf_total_kgps", o->wf_total_kgps);
+    J("sfc_kg_per_ns", o->sfc_gpkns * 1e-6);
+    J("tbt_k", o->tbt_k);
+    J("t41_k", o->t41_k);
+    J("t3_k", o->t3_k);
+    J("p3_pa", o->p3_pa);
+    J("pw_offtake_w", o->pw_offtake_w);
+    J("eta_burner", o->eta_burner);
+    J("eta_reheat", o->eta_rh);
+    printf("\"nozzle_npr\":%.9g}\n", o->nozzle_npr);
+#undef J
+}
+
+static int mkdir_p(const char *p)
+{
+    char buf[512];
+    snprintf(buf, sizeof buf, "%s", p);
+    for (char *s = buf + 1; *s; ++s) {
+        if (*s == '/') {
+            *s = '\0';
+            if (mkdir(buf, 0775) != 0 && errno != EEXIST) {
+                return -1;
+            }
+            *s = '/';
+        }
+    }
+    return (mkdir(buf, 0775) != 0 && errno != EEXIST) ? -1 : 0;
+}
+
+static int sweep(mdl_engine_t *e, const char *dir)
+{
+    if (mkdir_p(dir) != 0) {
+        fprintf(stderr, "pssm_deck: cannot create %s: %s\n", dir, strerror(errno));
+        return 2;
+    }
+    char path[600];
+    snprintf(path, sizeof path, "%s/envelope.csv", dir);
+    FILE *f = fopen(path, "w");
+    if (!f) {
+        fprintf(stderr, "pssm_deck: cannot write %s\n", path);
+        return 2;
+    }
+    fprintf(f, "alt_m,mach,pla_deg,converged,fn_n,sfc_g_per_kns,w2_kgps,n1_pct,n2_pct,tbt_k,"
+               "fan_wc_kgps,fan_pr,fan_surge_wc_kgps,fan_surge_pr,hpc_wc_kgps,hpc_pr,"
+               "hpc_surge_wc_kgps,hpc_surge_pr,limiter\n");
+    const double alts[] = {0.0, 3000.0, 6000.0, 9000.0, 11000.0, 13000.0, 15000.0};
+    const mdl_sched_t *s = &e->data.sched;
+    const double plas[] = {s->pla_idle_deg, 0.5 * (s->pla_idle_deg + s->pla_max_dry_deg),
+                           s->pla_max_dry_deg, s->pla_max_rh_deg};
+    int n = 0, fails = 0;
+    for (size_t a = 0; a < sizeof alts / sizeof alts[0]; ++a) {
+        for (size_t p = 0; p < sizeof plas / sizeof plas[0]; ++p) {
+            bool warm = false;
+            for (double m = 0.0; m <= 2.0001; m += 0.1) {
+                double mmax = 1.2 + 0.8 * (alts[a] > 11000.0 ? 1.0 : alts[a] / 11000.0);
+                double mmin = alts[a] >= 13000.0 ? 0.5 : 0.0;
+                if (m > mmax + 1e-9 || m < mmin - 1e-9) {
+                    continue;
+                }
+                mdl_engine_in_t in = {0};
+                in.alt_m = alts[a];
+                in.mach = m;
+                in.mode = MDL_MODE_PLA;
+                in.pla_deg = plas[p];
+                in.pw_offtake_w = e->data.pw_offtake_des_w;
+                mdl_engine_out_t o;
+                mdl_solve_status_t st;
+                int rc = mdl_engine_solve_steady(e, &in, warm, &o, &st);
+                if (rc != 0) {
+                    rc = mdl_engine_solve_steady(e, &in, false, &o, &st);
+                }
+                warm = rc == 0;
+                ++n;
+                fails += rc != 0;
+                if (rc != 0) {
+                    fprintf(stderr, "sweep: alt %.0f Mach %.2f PLA %.1f: %s\n", in.alt_m, in.mach,
+                            in.pla_deg, st.message);
+                }
+                /* surge-line points at the same map speed */
+                double swf = 0, spf = 0, swh = 0, sph = 0;
+                {
+                    extern void mdl_map_surge(const mdl_map_t *m, double speed, double *wc,
+                                              double *pr);
+                    mdl_map_surge(&e->data.map_fan, o.fan_nc_map, &swf, &spf);
+                    mdl_map_surge(&e->data.map_hpc, o.hpc_nc_map, &swh, &sph);
+                    swf *= e->size.sc_fan.s_wc;
+                    spf = 1.0 + e->size.sc_fan.s_pr * (spf - 1.0);
+                    swh *= e->size.sc_hpc.s_wc;
+                    sph = 1.0 + e->size.sc_hpc.s_pr * (sph - 1.0);
+                }
+                fprintf(f,
+                        "%.0f,%.2f,%.1f,%d,%.3f,%.4f,%.4f,%.3f,%.3f,%.2f,%.4f,%.4f,%.4f,%.4f,"
+                        "%.4f,%.4f,%.4f,%.4f,%s\n",
+                        in.alt_m, in.mach, in.pla_deg, rc == 0, o.fn_n, o.sfc_gpkns, o.st[1].w_kgps,
+                        o.n1_pct, o.n2_pct, o.tbt_k, o.fan_wc_kgps, o.fan_pr, swf, spf,
+                        o.hpc_wc_kgps, o.hpc_pr, swh, sph, lim_name(o.limiter));
+            }
+        }
+    }
+    fclose(f);
+    printf("sweep: %d points, %d failed -> %s\n", n, fails, path);
+    /* gnuplot */
+    snprintf(path, sizeof path, "%s/plots.gp", dir);
+    f = fopen(path, "w");
+    if (!f) {
+        return 2;
+    }
+    fprintf(f,
+            "set datafile separator ','\nset terminal pngcairo size 1000,700 noenhanced\n"
+            "csv='%s/envelope.csv'\nset grid\nset key outside right\n",
+            dir);
+    fprintf(f,
+            "do for [p in \"max_dry max_reheat\"] {\n"
+            "  pla = (p eq 'max_dry') ? %.1f : %.1f\n"
+            "  set output sprintf('%s/thrust_%%s.png', p)\n"
+            "  set title sprintf('net thrust, %%s', p); set xlabel 'Mach'; set ylabel 'FN kN'\n"
+            "  plot for [a in \"0 3000 6000 9000 11000 13000 15000\"] csv using "
+            "($1==a+0 && $3==pla && $4==1 ? $2 : 1/0):($5/1000) with linespoints title a.' m'\n"
+            "  set output sprintf('%s/sfc_%%s.png', p)\n"
+            "  set title sprintf('SFC, %%s', p); set ylabel 'SFC g/(kN s)'\n"
+            "  plot for [a in \"0 3000 6000 9000 11000 13000 15000\"] csv using "
+            "($1==a+0 && $3==pla && $4==1 ? $2 : 1/0):6 with linespoints title a.' m'\n}\n",
+            s->pla_max_dry_deg, s->pla_max_rh_deg, dir, dir);
+    fprintf(f,
+            "set output '%s/fan_map.png'\nset title 'fan map: operating points and surge "
+            "line'\nset xlabel 'corrected flow kg/s'; set ylabel 'PR'\n"
+            "plot csv using ($4==1?$11:1/0):12 with points pt 7 title 'operating points', "
+            "csv using ($4==1?$13:1/0):14 with points pt 1 title 'surge line'\n",
+            dir);
+    fprintf(f,
+            "set output '%s/hpc_map.png'\nset title 'HPC map: operating points and surge "
+            "line'\nplot csv using ($4==1?$15:1/0):16 with points pt 7 title 'operating "
+            "points', csv using ($4==1?$17:1/0):18 with points pt 1 title 'surge line'\n",
+            dir);
+    fclose(f);
+    char cmd[700];
+    snprintf(cmd, sizeof cmd, "gnuplot '%s/plots.gp'", dir);
+    int rc = system(cmd);
+    if (rc != 0) {
+        fprintf(stderr, "pssm_deck: gnuplot failed (%d)\n", rc);
+        return 2;
+    }
+    printf("plots in %s\n", dir);
+    return fails ? 1 : 0;
+}
+
+static void usage(void)
+{
+    fprintf(stderr, "usage: pssm_deck [-e ENGINE.cfg] design [--json]\n"
+                    "       pssm_deck [-e ENGINE.cfg] point --alt M --mach M [--disa K]\n"
+                    "                 (--pla DEG | --wf KGPS [--wfr KGPS] [--vigv DEG] [--a8 M2]) "
+                    "[--json]\n"
+                    "       pssm_deck [-e ENGINE.cfg] sweep -o OUTDIR\n");
+}
+
+static int num_arg(const char *s, double *v)
+{
+    char *end;
+    errno = 0;
+    *v = strtod(s, &end);
+    return (errno || end == s || *end || !isfinite(*v)) ? -1 : 0;
+}
+
+int main(int argc, char **argv)
+{
+    const char *engine = "data/engines/ej200_class.cfg";
+    const char *cmd = NULL, *outdir = NULL;
+    bool json = false, have_pla = false, have_wf = false;
+    mdl_engine_in_t in = {0};
+    double vigv = NAN, a8 = NAN;
+    for (int i = 1; i < argc; ++i) {
+        const char *a = argv[i];
+        double *tgt = NULL;
+        if (strcmp(a, "-e") == 0 && i + 1 < argc) {
+            engine = argv[++i];
+        } else if (strcmp(a, "-o") == 0 && i + 1 < argc) {
+            outdir = argv[++i];
+        } else if (strcmp(a, "--json") == 0) {
+            json = true;
+        } else if (strcmp(a, "--alt") == 0) {
+            tgt = &in.alt_m;
+        } else if (strcmp(a, "--mach") == 0) {
+            tgt = &in.mach;
+        } else if (strcmp(a, "--disa") == 0) {
+            tgt = &in.disa_k;
+        } else if (strcmp(a, "--pla") == 0) {
+            tgt = &in.pla_deg;
+            have_pla = true;
+        } else if (strcmp(a, "--wf") == 0) {
+            tgt = &in.wf_kgps;
+            have_wf = true;
+        } else if (strcmp(a, "--wfr") == 0) {
+            tgt = &in.wfr_kgps;
+        } else if (strcmp(a, "--vigv") == 0) {
+            tgt = &vigv;
+        } else if (strcmp(a, "--a8") == 0) {
+            tgt = &a8;
+        } else if (!cmd && a[0] != '-') {
+            cmd = a;
+        } else {
+            usage();
+            return 2;
+        }
+        if (tgt) {
+            if (i + 1 >= argc || num_arg(argv[i + 1], tgt) != 0) {
+                fprintf(stderr, "pssm_deck: option %s needs a number\n", a);
+                return 2;
+            }
+            ++i;
+        }
+    }
+    if (!cmd) {
+        usage();
+        return 2;
+    }
+    static mdl_engine_data_t data;
+    static mdl_engine_t eng;
+    char err[512];
+    if (mdl_engine_data_load(engine, &data, err, sizeof err) != 0) {
+        fprintf(stderr, "pssm_deck: %s\n", err);
+        return 2;
+    }
+    if (mdl_engine_init(&eng, &data, err, sizeof err) != 0) {
+        fprintf(stderr, "pssm_deck: %s: %s\n", engine, err);
+        return 2;
+    }
+    int rc = 0;
+    mdl_engine_out_t o;
+    mdl_solve_status_t st;
+    if (strcmp(cmd, "design") == 0) {
+        mdl_engine_design_inputs(&eng, &in);
+        rc = mdl_engine_solve_steady(&eng, &in, false, &o, &st) == 0 ? 0 : 1;
+        json ? print_json(&eng, &in, &o, &st) : print_table(&eng, &in, &o, &st);
+    } else if (strcmp(cmd, "point") == 0) {
+        if (have_pla == have_wf) {
+            fprintf(stderr, "pssm_deck: point needs either --pla or --wf\n");
+            rc = 2;
+        } else {
+            in.pw_offtake_w = data.pw_offtake_des_w;
+            if (have_pla) {
+                in.mode = MDL_MODE_PLA;
+            } else {
+                in.mode = MDL_MODE_HANDLES;
+                in.vigv_deg = isnan(vigv) ? data.vigv_des_deg : vigv;
+                in.a8_m2 = isnan(a8) ? eng.size.a8_des_m2 : a8;
+            }
+            rc = mdl_engine_solve_steady(&eng, &in, false, &o, &st) == 0 ? 0 : 1;
+            json ? print_json(&eng, &in, &o, &st) : print_table(&eng, &in, &o, &st);
+        }
+    } else if (strcmp(cmd, "sweep") == 0) {
+        if (!outdir) {
+            fprintf(stderr, "pssm_deck: sweep needs -o OUTDIR\n");
+            rc = 2;
+        } else {
+            rc = sweep(&eng, outdir);
+        }
+    } else {
+        usage();
+        rc = 2;
+    }
+    mdl_engine_free(&eng);
+    return rc;
+}
