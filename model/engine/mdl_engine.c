@@ -530,6 +530,7 @@ static int solve_pla(mdl_engine_t *e, double *x, mdl_solve_status_t *st, mdl_eng
 {
     const mdl_sched_t *s = &e->data.sched;
     double pla = e->in.pla_deg;
+    double n2_idle = mdl_tab1(&s->idle_n2_pct, e->in.mach);
     e->far_rh_sched =
         mdl_sched_rh_far(s, pla) * e->size.wfr_max_des_kgps / e->size.st_des[MDL_ST_6].w_kgps;
     e->lim_target = MDL_LIM_N1DEM;
@@ -538,7 +539,22 @@ static int solve_pla(mdl_engine_t *e, double *x, mdl_solve_status_t *st, mdl_eng
     double a8_lo = s->a8_min_frac * e->size.a8_des_m2, a8_hi = s->a8_max_frac * e->size.a8_des_m2;
     int iters = 0, rc = -1;
     for (int pass = 0; pass < 8; ++pass) {
+        double x_try[NX];
+        memcpy(x_try, x, sizeof x_try);
         rc = solve_current(e, x, st, &iters);
+        if (rc != 0 && e->lim_target == MDL_LIM_N1DEM) {
+            /* demand below what the flight condition allows: idle floors */
+            memcpy(x, x_try, sizeof x_try);
+            e->lim_target = MDL_LIM_IDLE;
+            e->lim_value = n2_idle;
+            rc = solve_current(e, x, st, &iters);
+            if (rc != 0) {
+                memcpy(x, x_try, sizeof x_try);
+                e->lim_target = MDL_LIM_FARMIN;
+                e->lim_value = s->far_min;
+                rc = solve_current(e, x, st, &iters);
+            }
+        }
         if (rc != 0) {
             break;
         }
@@ -566,15 +582,25 @@ static int solve_pla(mdl_engine_t *e, double *x, mdl_solve_status_t *st, mdl_eng
                                                     : s->p3_max_pa;
             changed = true;
         } else if (e->lim_target != MDL_LIM_N1DEM && e->lim_target != MDL_LIM_IDLE &&
+                   e->lim_target != MDL_LIM_FARMIN &&
                    out->n1c_pct > mdl_sched_n1c_demand(s, pla) * (1.0 + tol)) {
             /* limiter no longer needed: back to the N1 demand */
             e->lim_target = MDL_LIM_N1DEM;
             e->lim_value = mdl_sched_n1c_demand(s, pla);
             changed = true;
-        } else if (e->lim_target != MDL_LIM_IDLE &&
-                   out->n2_pct < s->n2_idle_min_pct * (1.0 - tol)) {
+        } else if (e->lim_target == MDL_LIM_FARMIN &&
+                   out->n1c_pct < mdl_sched_n1c_demand(s, pla) * (1.0 - tol)) {
+            e->lim_target = MDL_LIM_N1DEM; /* floor not active after all */
+            e->lim_value = mdl_sched_n1c_demand(s, pla);
+            changed = true;
+        } else if (e->lim_target != MDL_LIM_FARMIN && e->lim_target != MDL_LIM_IDLE &&
+                   out->st[MDL_ST_4].far < s->far_min * (1.0 - tol)) {
+            e->lim_target = MDL_LIM_FARMIN;
+            e->lim_value = s->far_min;
+            changed = true;
+        } else if (e->lim_target != MDL_LIM_IDLE && out->n2_pct < n2_idle * (1.0 - tol)) {
             e->lim_target = MDL_LIM_IDLE;
-            e->lim_value = s->n2_idle_min_pct;
+            e->lim_value = n2_idle;
             changed = true;
         }
         if (e->a8_free && (x[X_A8] < a8_lo || x[X_A8] > a8_hi)) {

@@ -68,6 +68,8 @@ typedef struct {
     mdl_tab1_t n1c_dem_pct; /* PLA deg -> corrected N1 demand, % (dry range) */
     double n1_max_pct, n2_max_pct, tbt_max_k, p3_max_pa;
     double n2_idle_min_pct;          /* idle floor: N2 mechanical % */
+    double far_min;                  /* minimum burner fuel-air ratio (lean limit, idle floor) */
+    mdl_tab1_t idle_n2_pct;          /* flight Mach -> idle N2 floor, % (ground and flight idle) */
     mdl_tab1_t vigv_deg;             /* corrected N1 % -> VIGV angle (deg, + closed) */
     mdl_tab1_t fan_rline;            /* corrected N1 % -> fan R-line held by the nozzle */
     double a8_min_frac, a8_max_frac; /* of design A8 */
@@ -165,7 +167,8 @@ typedef enum {
     MDL_LIM_N2MAX,
     MDL_LIM_TBT,
     MDL_LIM_P3,
-    MDL_LIM_IDLE
+    MDL_LIM_IDLE,
+    MDL_LIM_FARMIN
 } mdl_limiter_t;
 
 typedef struct {

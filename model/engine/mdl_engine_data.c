@@ -325,7 +325,8 @@ int mdl_sched_load(const char *path, mdl_sched_t *s, char *err, size_t err_len)
     num(&c, l, "n2_max_pct", &s->n2_max_pct, 10, 150, 0);
     num(&c, l, "tbt_max_k", &s->tbt_max_k, 0, 3000, 0);
     num(&c, l, "p3_max_pa", &s->p3_max_pa, 0, 1e8, 0);
-    num(&c, l, "n2_idle_min_pct", &s->n2_idle_min_pct, 0, 100, 0);
+    tab(&c, l, "idle_n2", "mach", "n2_pct", &s->idle_n2_pct, 0);
+    num(&c, l, "far_min", &s->far_min, 0, 0.03, 0);
     tab(&c, g, "vigv", "n1c_pct", "vigv_deg", &s->vigv_deg, 0);
     config_setting_t *nz = g ? group(&c, g, "nozzle") : NULL;
     tab(&c, nz, "fan_rline", "n1c_pct", "rline", &s->fan_rline, 0);

@@ -394,6 +394,9 @@ static void blk_ctl(mdl_engine_t *e, const double *x, double *r, mdl_engine_out_
         r[R_CTL_WF] = (tbt_of(e, &t41, &c1) - e->lim_value) / 1000.0;
         break;
     }
+    case MDL_LIM_FARMIN:
+        r[R_CTL_WF] = (x[XST(T_4, 3)] - e->lim_value) / 0.01;
+        break;
     case MDL_LIM_P3:
         r[R_CTL_WF] = (x[XST(T_3, 2)] - e->lim_value) / e->size.st_des[MDL_ST_3].pt_pa;
         break;
@@ -767,12 +770,12 @@ static int factor(mdl_engine_t *e)
         s->factor_count++;
         return s->num ? 0 : -1;
     }
-    if (!klu_refactor(s->ap, s->ai, s->ax, s->sym, s->num, &s->common)) {
-        return -1;
-    }
+    bool ok = klu_refactor(s->ap, s->ai, s->ax, s->sym, s->num, &s->common) != 0;
     s->refactor_count++;
-    klu_rcond(s->sym, s->num, &s->common);
-    if (s->common.rcond < 1e-13) {
+    if (ok) {
+        klu_rcond(s->sym, s->num, &s->common);
+    }
+    if (!ok || s->common.rcond < 1e-13) {
         /* pivots of the first factorisation no longer fit: factor afresh
          * (allocates; counted, rare, see docs/engine.md) */
         klu_free_numeric(&s->num, &s->common);
