@@ -542,16 +542,27 @@ static int solve_pla(mdl_engine_t *e, double *x, mdl_solve_status_t *st, mdl_eng
         double x_try[NX];
         memcpy(x_try, x, sizeof x_try);
         rc = solve_current(e, x, st, &iters);
-        if (rc != 0 && e->lim_target == MDL_LIM_N1DEM) {
-            /* demand below what the flight condition allows: idle floors */
-            memcpy(x, x_try, sizeof x_try);
-            e->lim_target = MDL_LIM_IDLE;
-            e->lim_value = n2_idle;
-            rc = solve_current(e, x, st, &iters);
-            if (rc != 0) {
+        if (rc != 0) {
+            /* demand outside what the flight condition allows: idle floors
+             * and a fully open nozzle, in that order */
+            static const struct {
+                mdl_limiter_t lim;
+                bool a8_fixed;
+            } fb[] = {{MDL_LIM_IDLE, false},
+                      {MDL_LIM_FARMIN, false},
+                      {MDL_LIM_IDLE, true},
+                      {MDL_LIM_N1DEM, true}};
+            for (size_t k = 0; k < sizeof fb / sizeof fb[0] && rc != 0; ++k) {
                 memcpy(x, x_try, sizeof x_try);
-                e->lim_target = MDL_LIM_FARMIN;
-                e->lim_value = s->far_min;
+                e->lim_target = fb[k].lim;
+                e->lim_value = fb[k].lim == MDL_LIM_IDLE     ? n2_idle
+                               : fb[k].lim == MDL_LIM_FARMIN ? s->far_min
+                                                             : mdl_sched_n1c_demand(s, pla);
+                e->a8_free = !fb[k].a8_fixed;
+                e->in.a8_m2 = a8_lo;
+                if (fb[k].a8_fixed) {
+                    x[X_A8] = a8_lo;
+                }
                 rc = solve_current(e, x, st, &iters);
             }
         }
