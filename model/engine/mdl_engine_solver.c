@@ -29,6 +29,8 @@ typedef struct {
     const char *name;
     block_fn fn;
     int n_in, in[MAX_IN];
+    int own_row[MAX_IN]; /* >= 0: the input is this block's own torn output, r = (c - x)/s
+                            depends on it through that row only, with d r / d u = -1 */
     int n_rows, rows[MAX_ROWS];
 } block_t;
 
@@ -416,7 +418,21 @@ static void blk_ctl(mdl_engine_t *e, const double *x, double *r, mdl_engine_out_
 /* ----- layout ----- */
 static void add_in(block_t *b, int j)
 {
+    b->own_row[b->n_in] = -1;
     b->in[b->n_in++] = j;
+}
+
+static void add_out(block_t *b, int j, int row)
+{
+    b->own_row[b->n_in] = row;
+    b->in[b->n_in++] = j;
+}
+
+static void add_st_out(block_t *b, int t, int row)
+{
+    for (int k = 0; k < 4; ++k) {
+        add_out(b, XST(t, k), row + k);
+    }
 }
 
 static void add_st_in(block_t *b, int t)
@@ -444,16 +460,16 @@ static void layout(struct mdl_solver *s)
     add_in(b, X_N1);
     add_in(b, X_BPR);
     add_in(b, X_RF);
-    add_in(b, X_PWFAN);
-    add_st_in(b, T_21);
-    add_st_in(b, T_13);
+    add_out(b, X_PWFAN, R_FAN_PW);
+    add_st_out(b, T_21, R_ST21);
+    add_st_out(b, T_13, R_ST13);
     add_rows(b, R_FAN_FLOW, 10);
 
     b = &s->blk[B_DUCT];
     b->name = "duct";
     b->fn = blk_duct;
     add_st_in(b, T_13);
-    add_st_in(b, T_16);
+    add_st_out(b, T_16, R_ST16);
     add_rows(b, R_ST16, 4);
 
     b = &s->blk[B_HPC];
@@ -462,11 +478,11 @@ static void layout(struct mdl_solver *s)
     add_st_in(b, T_21);
     add_in(b, X_N2);
     add_in(b, X_RH);
-    add_in(b, X_PWHPC);
-    add_st_in(b, T_3);
-    add_st_in(b, T_C1);
-    add_st_in(b, T_C2);
-    add_st_in(b, T_C3);
+    add_out(b, X_PWHPC, R_HPC_PW);
+    add_st_out(b, T_3, R_ST3);
+    add_st_out(b, T_C1, R_C1);
+    add_st_out(b, T_C2, R_C2);
+    add_st_out(b, T_C3, R_C3);
     add_rows(b, R_HPC_FLOW, 18);
 
     b = &s->blk[B_BURN];
@@ -474,7 +490,7 @@ static void layout(struct mdl_solver *s)
     b->fn = blk_burn;
     add_st_in(b, T_3);
     add_in(b, X_WF);
-    add_st_in(b, T_4);
+    add_st_out(b, T_4, R_ST4);
     add_rows(b, R_ST4, 4);
 
     b = &s->blk[B_HPT];
@@ -486,7 +502,7 @@ static void layout(struct mdl_solver *s)
     add_in(b, X_N2);
     add_in(b, X_BH);
     add_in(b, X_PWHPC);
-    add_st_in(b, T_45);
+    add_st_out(b, T_45, R_ST45);
     add_rows(b, R_HPT_FLOW, 6);
 
     b = &s->blk[B_LPT];
@@ -497,7 +513,7 @@ static void layout(struct mdl_solver *s)
     add_in(b, X_N1);
     add_in(b, X_BL);
     add_in(b, X_PWFAN);
-    add_st_in(b, T_5);
+    add_st_out(b, T_5, R_ST5);
     add_rows(b, R_LPT_FLOW, 6);
 
     b = &s->blk[B_MIX];
@@ -505,14 +521,14 @@ static void layout(struct mdl_solver *s)
     b->fn = blk_mix;
     add_st_in(b, T_5);
     add_st_in(b, T_16);
-    add_st_in(b, T_6);
+    add_st_out(b, T_6, R_ST6);
     add_rows(b, R_MIX_PS, 5);
 
     b = &s->blk[B_RH];
     b->name = "reheat";
     b->fn = blk_rh;
     add_st_in(b, T_6);
-    add_st_in(b, T_7);
+    add_st_out(b, T_7, R_ST7);
     add_rows(b, R_ST7, 4);
 
     b = &s->blk[B_NOZ];
@@ -584,7 +600,9 @@ static void build_pattern(struct mdl_solver *s)
             for (int m = 0; m < bk->n_in; ++m) {
                 if (bk->in[m] == j) {
                     for (int k = 0; k < bk->n_rows; ++k) {
-                        mark[bk->rows[k]] = true;
+                        if (bk->own_row[m] < 0 || bk->own_row[m] == bk->rows[k]) {
+                            mark[bk->rows[k]] = true;
+                        }
                     }
                 }
             }
@@ -603,6 +621,10 @@ static void build_pattern(struct mdl_solver *s)
             int j = bk->in[m];
             for (int k = 0; k < bk->n_rows; ++k) {
                 int p = -1;
+                if (bk->own_row[m] >= 0 && bk->own_row[m] != bk->rows[k]) {
+                    s->pos[b][m][k] = -1;
+                    continue;
+                }
                 for (int q = s->ap[j]; q < s->ap[j + 1]; ++q) {
                     if (s->ai[q] == bk->rows[k]) {
                         p = q;
@@ -743,6 +765,14 @@ static int jacobian(mdl_engine_t *e, double *x, const double *r0, int *passes_x1
         block_t *bk = &s->blk[b];
         for (int m = 0; m < bk->n_in; ++m) {
             int j = bk->in[m];
+            if (bk->own_row[m] >= 0) {
+                for (int k = 0; k < bk->n_rows; ++k) {
+                    if (s->pos[b][m][k] >= 0) {
+                        s->ax[s->pos[b][m][k]] = -1.0; /* exact: r = (c - x) / s */
+                    }
+                }
+                continue;
+            }
             double xj = x[j];
             double h = 1e-7 * s->xs[j];
             if (xj + h > s->hi[j]) {

@@ -1,0 +1,3 @@
+# tests/unit/engine: engine model unit tests and benchmark
+$(eval $(call unit_test,test_engine,tests/unit/engine/test_engine.c,model_engine,$(MODEL_ENGINE_LDLIBS)))
+$(call objs,tests/unit/engine/test_engine.c): EXTRA_CFLAGS := $(MODEL_ENGINE_CFLAGS)

@@ -1,0 +1,533 @@
+/*
+ * Engine model unit tests (cmocka): gas properties, component balances,
+ * entropy, ideal components, design point, calibration targets, envelope
+ * robustness, second engine, data-file errors, allocation after init.
+ */
+#include <math.h>
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include <cmocka.h>
+
+#include "mdl_engine.h"
+#include "mdl_engine_comp.h"
+#include "mdl_engine_data.h"
+#include "mdl_gas.h"
+
+/* ---- allocation counter (not under ASan, which owns malloc) ---- */
+#if defined(__SANITIZE_ADDRESS__)
+#define COUNT_ALLOCS 0
+#else
+#define COUNT_ALLOCS 1
+extern void *__libc_malloc(size_t);
+extern void *__libc_calloc(size_t, size_t);
+extern void *__libc_realloc(void *, size_t);
+static volatile long g_allocs;
+void *malloc(size_t n);
+void *calloc(size_t a, size_t b);
+void *realloc(void *p, size_t n);
+void *malloc(size_t n)
+{
+    g_allocs++;
+    return __libc_malloc(n);
+}
+void *calloc(size_t a, size_t b)
+{
+    g_allocs++;
+    return __libc_calloc(a, b);
+}
+void *realloc(void *p, size_t n)
+{
+    g_allocs++;
+    return __libc_realloc(p, n);
+}
+#endif
+
+static char g_root[512];
+static mdl_engine_data_t g_data;
+static mdl_engine_t g_eng;
+
+static void path_of(char *out, size_t n, const char *rel)
+{
+    snprintf(out, n, "%s/%s", g_root, rel);
+}
+
+static int setup_engine(void **state)
+{
+    (void)state;
+    const char *r = getenv("PSSM_ROOT");
+    snprintf(g_root, sizeof g_root, "%s", r ? r : ".");
+    char p[600], err[512];
+    path_of(p, sizeof p, "data/engines/ej200_class.cfg");
+    if (mdl_engine_data_load(p, &g_data, err, sizeof err) != 0) {
+        fprintf(stderr, "load: %s\n", err);
+        return -1;
+    }
+    if (mdl_engine_init(&g_eng, &g_data, err, sizeof err) != 0) {
+        fprintf(stderr, "init: %s\n", err);
+        return -1;
+    }
+    return 0;
+}
+
+static int teardown_engine(void **state)
+{
+    (void)state;
+    mdl_engine_free(&g_eng);
+    return 0;
+}
+
+static double rel(double a, double b)
+{
+    return fabs(a - b) / (fabs(b) > 1e-30 ? fabs(b) : 1.0);
+}
+
+static double ent(const mdl_station_t *s)
+{
+    return mdl_gas_s(s->tt_k, s->pt_pa, s->far);
+}
+
+static int solve_pla(double alt, double mach, double pla, mdl_engine_out_t *o, bool warm)
+{
+    mdl_engine_in_t in = {0};
+    in.alt_m = alt;
+    in.mach = mach;
+    in.mode = MDL_MODE_PLA;
+    in.pla_deg = pla;
+    in.pw_offtake_w = g_data.pw_offtake_des_w;
+    mdl_solve_status_t st;
+    return mdl_engine_solve_steady(&g_eng, &in, warm, o, &st);
+}
+
+/* ---------------- gas ---------------- */
+static void test_gas_properties(void **state)
+{
+    (void)state;
+    /* cp of air at 300 K about 1005 J/(kg K), gamma 1.40; hot products lower gamma */
+    assert_true(fabs(mdl_gas_cp(300.0, 0.0) - 1005.0) < 5.0);
+    assert_true(fabs(mdl_gas_gamma(300.0, 0.0) - 1.40) < 0.005);
+    assert_true(mdl_gas_gamma(1800.0, 0.03) < 1.31);
+    assert_true(fabs(mdl_gas_r(0.0) - 287.05) < 0.1);
+    for (double t = 220.0; t < 2400.0; t += 173.0) {
+        for (double f = 0.0; f <= 0.06; f += 0.02) {
+            double dt = 1e-3;
+            double cpn = (mdl_gas_h(t + dt, f) - mdl_gas_h(t - dt, f)) / (2 * dt);
+            assert_true(rel(cpn, mdl_gas_cp(t, f)) < 1e-6);
+            double dphi = (mdl_gas_phi(t + dt, f) - mdl_gas_phi(t - dt, f)) / (2 * dt);
+            assert_true(rel(dphi, mdl_gas_cp(t, f) / t) < 1e-6);
+            assert_true(rel(mdl_gas_t_from_h(mdl_gas_h(t, f), f, 900.0), t) < 1e-11);
+            assert_true(rel(mdl_gas_t_from_phi(mdl_gas_phi(t, f), f, 900.0), t) < 1e-11);
+        }
+    }
+    assert_true(fabs(mdl_gas_h(MDL_GAS_T_REF_K, 0.03)) < 1e-6);
+}
+
+static void test_isa(void **state)
+{
+    (void)state;
+    double t, p;
+    mdl_atmos_isa(0.0, 0.0, &t, &p);
+    assert_true(fabs(t - 288.15) < 1e-9 && fabs(p - 101325.0) < 1e-6);
+    mdl_atmos_isa(11000.0, 0.0, &t, &p);
+    assert_true(fabs(t - 216.65) < 1e-9 && fabs(p - 22632.0) < 2.0);
+    mdl_atmos_isa(15000.0, 10.0, &t, &p);
+    assert_true(fabs(t - 226.65) < 1e-9 && fabs(p - 12044.6) < 2.0);
+}
+
+/* ---------------- component balances ---------------- */
+static void test_compressor_balance(void **state)
+{
+    (void)state;
+    mdl_station_t in = {50.0, 450.0, 4.0e5, 0.0}, out, bl[MDL_BLEED_NDEST];
+    double pw = mdl_compressor_kernel(&in, 6.2, 0.86, g_data.n_bleeds, g_data.bleeds, &out, bl);
+    double w_out = out.w_kgps, e_out = out.w_kgps * mdl_gas_h(out.tt_k, 0.0);
+    for (int d = 0; d < MDL_BLEED_NDEST; ++d) {
+        w_out += bl[d].w_kgps;
+        e_out += bl[d].w_kgps * mdl_gas_h(bl[d].tt_k, 0.0);
+    }
+    double e_in = in.w_kgps * mdl_gas_h(in.tt_k, 0.0) + pw;
+    assert_true(rel(w_out, in.w_kgps) < 1e-12);
+    assert_true(rel(e_out, e_in) < 1e-9);
+    assert_true(ent(&out) > ent(&in));
+}
+
+static void test_burner_reheat_balance(void **state)
+{
+    (void)state;
+    mdl_station_t in = {45.0, 800.0, 2.5e6, 0.0}, out;
+    double wf = 1.3, eta = 0.995;
+    mdl_burner_kernel(&in, wf, eta, g_data.lhv_jpkg, 0.05, &out);
+    assert_true(rel(out.w_kgps, in.w_kgps + wf) < 1e-12);
+    double e_in = in.w_kgps * mdl_gas_h(in.tt_k, 0.0) + wf * eta * g_data.lhv_jpkg;
+    assert_true(rel(out.w_kgps * mdl_gas_h(out.tt_k, out.far), e_in) < 1e-9);
+    assert_true(rel(mdl_gas_fuel_of(out.w_kgps, out.far), wf) < 1e-12);
+    assert_true(ent(&out) > ent(&in));
+    mdl_station_t r_in = {77.0, 900.0, 3.8e5, 0.016}, r_out;
+    mdl_reheat_kernel(&r_in, 3.0, 0.9, g_data.lhv_jpkg, 0.03, 0.06, 2.2, &r_out);
+    double fin = mdl_gas_fuel_of(r_in.w_kgps, r_in.far) + 3.0;
+    assert_true(rel(mdl_gas_fuel_of(r_out.w_kgps, r_out.far), fin) < 1e-12);
+    double er = r_in.w_kgps * mdl_gas_h(r_in.tt_k, r_in.far) + 3.0 * 0.9 * g_data.lhv_jpkg;
+    assert_true(rel(r_out.w_kgps * mdl_gas_h(r_out.tt_k, r_out.far), er) < 1e-9);
+    assert_true(ent(&r_out) > ent(&r_in));
+}
+
+static void test_turbine_mixer_balance(void **state)
+{
+    (void)state;
+    mdl_station_t in = {47.0, 1700.0, 2.4e6, 0.027}, c1 = {3.8, 800.0, 2.5e6, 0.0},
+                  c2 = {2.7, 800.0, 2.5e6, 0.0}, ri, out;
+    double pw;
+    mdl_turbine_kernel(&in, &c1, &c2, 2.8, 0.89, &ri, &out, &pw);
+    double w = in.w_kgps + c1.w_kgps + c2.w_kgps;
+    assert_true(rel(out.w_kgps, w) < 1e-12);
+    double e_in = in.w_kgps * mdl_gas_h(in.tt_k, in.far) + c1.w_kgps * mdl_gas_h(c1.tt_k, 0.0) +
+                  c2.w_kgps * mdl_gas_h(c2.tt_k, 0.0);
+    assert_true(rel(out.w_kgps * mdl_gas_h(out.tt_k, out.far) + pw, e_in) < 1e-9);
+    /* rotor alone: entropy rises through a real expansion */
+    mdl_station_t none = {0.0, 1.0, 1.0, 0.0}, ri2, o2;
+    mdl_turbine_kernel(&in, &none, &none, 2.8, 0.89, &ri2, &o2, &pw);
+    assert_true(ent(&o2) > ent(&in));
+    /* mixer */
+    const mdl_engine_out_t *d = &g_eng.size.out_des;
+    mdl_station_t c = d->st[MDL_ST_5], b = d->st[MDL_ST_16], m;
+    double psc, psb;
+    mdl_mixer_kernel(&c, &b, g_eng.size.a5_m2, g_eng.size.a16_m2, 0.0, &m, &psc, &psb);
+    assert_true(rel(m.w_kgps, c.w_kgps + b.w_kgps) < 1e-12);
+    double em = c.w_kgps * mdl_gas_h(c.tt_k, c.far) + b.w_kgps * mdl_gas_h(b.tt_k, b.far);
+    assert_true(rel(m.w_kgps * mdl_gas_h(m.tt_k, m.far), em) < 1e-9);
+    assert_true(m.w_kgps * ent(&m) >= c.w_kgps * ent(&c) + b.w_kgps * ent(&b));
+}
+
+/* entropy never decreases through the components at several operating points */
+static void test_entropy_engine(void **state)
+{
+    (void)state;
+    const double plas[] = {20.0, 50.0, 75.0, 110.0};
+    for (size_t k = 0; k < 4; ++k) {
+        mdl_engine_out_t o;
+        assert_int_equal(solve_pla(0.0, 0.0, plas[k], &o, false), 0);
+        const mdl_station_t *s = o.st;
+        assert_true(ent(&s[MDL_ST_21]) > ent(&s[MDL_ST_2]));
+        assert_true(ent(&s[MDL_ST_13]) > ent(&s[MDL_ST_2]));
+        assert_true(ent(&s[MDL_ST_16]) >= ent(&s[MDL_ST_13]));
+        assert_true(ent(&s[MDL_ST_3]) > ent(&s[MDL_ST_21]));
+        assert_true(ent(&s[MDL_ST_4]) > ent(&s[MDL_ST_3]));
+        double mix_in =
+            s[MDL_ST_5].w_kgps * ent(&s[MDL_ST_5]) + s[MDL_ST_16].w_kgps * ent(&s[MDL_ST_16]);
+        assert_true(s[MDL_ST_6].w_kgps * ent(&s[MDL_ST_6]) >= mix_in);
+        assert_true(ent(&s[MDL_ST_7]) >= ent(&s[MDL_ST_6]));
+    }
+}
+
+/* ideal components reproduce the isentropic relations exactly */
+static void test_ideal_components(void **state)
+{
+    (void)state;
+    mdl_station_t in = {50.0, 400.0, 3.0e5, 0.0}, out;
+    mdl_compressor_kernel(&in, 5.0, 1.0, 0, NULL, &out, NULL);
+    assert_true(fabs(ent(&out) - ent(&in)) < 1e-9 * mdl_gas_cp(400.0, 0.0));
+    assert_true(rel(out.tt_k, mdl_gas_t_isentropic(400.0, 5.0, 0.0)) < 1e-12);
+    /* perfect-gas limit check: a near-constant cp range matches T2/T1 = PR^((g-1)/g) */
+    mdl_station_t lo = {1.0, 250.0, 1e5, 0.0}, lo2;
+    mdl_compressor_kernel(&lo, 1.05, 1.0, 0, NULL, &lo2, NULL);
+    double g = mdl_gas_gamma(252.0, 0.0);
+    assert_true(rel(lo2.tt_k, 250.0 * pow(1.05, (g - 1.0) / g)) < 1e-5);
+    mdl_station_t t_in = {40.0, 1600.0, 2.0e6, 0.025}, none = {0.0, 1.0, 1.0, 0.0}, ri, t_out;
+    double pw;
+    mdl_turbine_kernel(&t_in, &none, &none, 3.0, 1.0, &ri, &t_out, &pw);
+    assert_true(fabs(ent(&t_out) - ent(&t_in)) < 1e-9 * mdl_gas_cp(1600.0, 0.025));
+    mdl_station_t d_out;
+    mdl_duct_kernel(&t_in, 0.0, &d_out);
+    assert_true(d_out.pt_pa == t_in.pt_pa && d_out.tt_k == t_in.tt_k);
+    /* ideal nozzle: full expansion velocity from the isentropic enthalpy drop */
+    mdl_noz_res_t nz;
+    mdl_nozzle_kernel(&t_in, 0.1, 1.0, 1.0, 10.0, 1e5, &nz);
+    double ts = mdl_gas_t_isentropic(1600.0, 1e5 / 2.0e6, 0.025);
+    double v = sqrt(2.0 * (mdl_gas_h(1600.0, 0.025) - mdl_gas_h(ts, 0.025)));
+    assert_true(rel(nz.v9_mps, v) < 1e-12);
+    assert_true(rel(nz.fg_n, t_in.w_kgps * v) < 1e-12);
+}
+
+/* the design point reproduces its inputs after sizing */
+static void test_design_point(void **state)
+{
+    (void)state;
+    mdl_engine_in_t in;
+    mdl_engine_design_inputs(&g_eng, &in);
+    mdl_engine_out_t o;
+    mdl_solve_status_t st;
+    assert_int_equal(mdl_engine_solve_steady(&g_eng, &in, false, &o, &st), 0);
+    assert_true(rel(o.st[MDL_ST_2].w_kgps, g_data.des_w2_kgps) < 1e-8);
+    assert_true(rel(o.bpr, g_data.des_bpr) < 1e-8);
+    assert_true(rel(o.fan_pr, g_data.des_fpr_byp) < 1e-8);
+    assert_true(rel(o.fan_pr_core, g_data.des_fpr_core) < 1e-8);
+    assert_true(rel(o.fan_eff, g_data.des_eta_fan_byp) < 1e-8);
+    assert_true(rel(o.hpc_pr, g_data.des_hpc_pr) < 1e-8);
+    assert_true(rel(o.hpc_eff, g_data.des_eta_hpc) < 1e-8);
+    assert_true(rel(o.st[MDL_ST_4].tt_k, g_data.des_t4_k) < 1e-8);
+    assert_true(rel(o.hpt_eff, g_data.des_eta_hpt) < 1e-8);
+    assert_true(rel(o.lpt_eff, g_data.des_eta_lpt) < 1e-8);
+    assert_true(rel(o.n1_rpm, g_data.des_n1_rpm) < 1e-8);
+    assert_true(rel(o.n2_rpm, g_data.des_n2_rpm) < 1e-8);
+    assert_true(rel(o.st[MDL_ST_16].pt_pa, o.st[MDL_ST_13].pt_pa * (1 - g_data.dp_bypass)) < 1e-8);
+}
+
+/* calibration targets, SLS ISA (REFERENCE.md) */
+static void test_calibration(void **state)
+{
+    (void)state;
+    const mdl_sched_t *s = &g_data.sched;
+    mdl_engine_out_t d, r, i;
+    assert_int_equal(solve_pla(0, 0, s->pla_max_dry_deg, &d, false), 0);
+    assert_int_equal(solve_pla(0, 0, s->pla_max_rh_deg, &r, false), 0);
+    assert_int_equal(solve_pla(0, 0, s->pla_idle_deg, &i, false), 0);
+    printf("# max dry %.2f kN SFC %.2f, max reheat %.2f kN SFC %.2f, W2 %.2f, OPR %.3f, FPR %.3f, "
+           "BPR %.4f, idle N2 %.1f %% FN %.2f kN\n",
+           d.fn_n / 1e3, d.sfc_gpkns, r.fn_n / 1e3, r.sfc_gpkns, d.st[MDL_ST_2].w_kgps, d.opr,
+           d.fan_pr, d.bpr, i.n2_pct, i.fn_n / 1e3);
+    assert_true(fabs(d.fn_n / 60e3 - 1.0) <= 0.02);
+    assert_true(fabs(r.fn_n / 90e3 - 1.0) <= 0.02);
+    assert_true(d.st[MDL_ST_2].w_kgps >= 75.0 && d.st[MDL_ST_2].w_kgps <= 77.0);
+    assert_true(fabs(d.opr - 26.0) <= 0.5);
+    assert_true(fabs(d.fan_pr - 4.2) <= 0.1);
+    assert_true(fabs(d.bpr - 0.40) <= 0.02);
+    assert_true(d.sfc_gpkns >= 21.0 && d.sfc_gpkns <= 23.0);
+    assert_true(r.sfc_gpkns >= 47.0 && r.sfc_gpkns <= 49.0);
+    assert_true(i.n2_pct >= 60.0 && i.n2_pct <= 70.0);
+    assert_true(i.fn_n > 1000.0 && i.fn_n < 6000.0);
+    /* reheat does not move the fan: nozzle holds the operating line */
+    assert_true(fabs(r.fan_rline - d.fan_rline) < 1e-6 && r.a8_m2 > 1.3 * d.a8_m2);
+}
+
+/* envelope robustness: >= 99.5 % converge, no NaN, failures reported */
+static void test_envelope(void **state)
+{
+    (void)state;
+    const mdl_sched_t *s = &g_data.sched;
+    const double plas[] = {
+        s->pla_idle_deg,  30.0, 45.0, 60.0, s->pla_max_dry_deg, s->pla_min_rh_deg, 95.0,
+        s->pla_max_rh_deg};
+    int n = 0, ok = 0;
+    for (double alt = 0.0; alt <= 15000.0; alt += 2500.0) {
+        for (double m = 0.0; m <= 2.0001; m += 0.2) {
+            double mmax = 1.2 + 0.8 * (alt > 11000.0 ? 1.0 : alt / 11000.0);
+            double mmin = alt >= 12500.0 ? 0.6 : 0.0;
+            if (m > mmax + 1e-9 || m < mmin - 1e-9) {
+                continue;
+            }
+            for (size_t k = 0; k < sizeof plas / sizeof plas[0]; ++k) {
+                mdl_engine_out_t o;
+                mdl_engine_in_t in = {0};
+                in.alt_m = alt;
+                in.mach = m;
+                in.mode = MDL_MODE_PLA;
+                in.pla_deg = plas[k];
+                in.pw_offtake_w = g_data.pw_offtake_des_w;
+                mdl_solve_status_t st;
+                int rc = mdl_engine_solve_steady(&g_eng, &in, (n % 3) != 0, &o, &st);
+                ++n;
+                bool finite = isfinite(o.fn_n) && isfinite(o.sfc_gpkns) && isfinite(o.n2_pct) &&
+                              isfinite(o.st[MDL_ST_7].tt_k);
+                assert_true(finite);
+                if (rc == 0) {
+                    ++ok;
+                } else {
+                    assert_true(st.message[0] != '\0' && st.worst_name[0] != '\0');
+                    printf("# envelope failure: alt %.0f Mach %.1f PLA %.0f: %s\n", alt, m, plas[k],
+                           st.message);
+                }
+            }
+        }
+    }
+    printf("# envelope: %d of %d points converged (%.2f %%)\n", ok, n, 100.0 * ok / n);
+    assert_true(ok >= 0.995 * n);
+}
+
+/* the second engine runs from its own data file */
+static void test_second_engine(void **state)
+{
+    (void)state;
+    static mdl_engine_data_t d2;
+    static mdl_engine_t e2;
+    char p[600], err[512];
+    path_of(p, sizeof p, "data/engines/f404_class.cfg");
+    assert_int_equal(mdl_engine_data_load(p, &d2, err, sizeof err), 0);
+    assert_int_equal(mdl_engine_init(&e2, &d2, err, sizeof err), 0);
+    assert_true(fabs(d2.des_w2_kgps - g_data.des_w2_kgps) > 5.0);
+    assert_true(fabs(d2.des_bpr - g_data.des_bpr) > 0.05);
+    const double plas[] = {20.0, 50.0, 75.0, 110.0};
+    double fn_prev = 0.0;
+    for (int k = 0; k < 4; ++k) {
+        mdl_engine_in_t in = {0};
+        in.mode = MDL_MODE_PLA;
+        in.pla_deg = plas[k];
+        in.pw_offtake_w = d2.pw_offtake_des_w;
+        mdl_engine_out_t o;
+        mdl_solve_status_t st;
+        assert_int_equal(mdl_engine_solve_steady(&e2, &in, false, &o, &st), 0);
+        assert_true(o.fn_n > fn_prev);
+        fn_prev = o.fn_n;
+    }
+    mdl_engine_free(&e2);
+}
+
+/* bad data files: file:line:key, never a crash */
+static void expect_error(const char *text, const char *needle)
+{
+    char dir[] = "/tmp/pssm_engine_XXXXXX";
+    assert_non_null(mkdtemp(dir));
+    char f[700], err[512];
+    snprintf(f, sizeof f, "%s/bad.cfg", dir);
+    FILE *fp = fopen(f, "w");
+    assert_non_null(fp);
+    fputs(text, fp);
+    fclose(fp);
+    static mdl_engine_data_t d;
+    int rc = mdl_engine_data_load(f, &d, err, sizeof err);
+    remove(f);
+    rmdir(dir);
+    printf("# error: %s\n", err);
+    assert_int_not_equal(rc, 0);
+    assert_non_null(strstr(err, "bad.cfg:"));
+    assert_non_null(strstr(err, needle));
+}
+
+static char *engine_text(void)
+{
+    char p[600];
+    path_of(p, sizeof p, "data/engines/ej200_class.cfg");
+    FILE *fp = fopen(p, "r");
+    assert_non_null(fp);
+    static char buf[65536];
+    size_t n = fread(buf, 1, sizeof buf - 1, fp);
+    fclose(fp);
+    buf[n] = '\0';
+    return buf;
+}
+
+static void replace(char *s, const char *from, const char *to, char *out, size_t n)
+{
+    char *p = strstr(s, from);
+    assert_non_null(p);
+    snprintf(out, n, "%.*s%s%s", (int)(p - s), s, to, p + strlen(from));
+}
+
+static void test_bad_files(void **state)
+{
+    (void)state;
+    static char t[70000];
+    char *src = engine_text();
+    char abs_maps[700];
+    snprintf(abs_maps, sizeof abs_maps, "\"%s/data/maps/", g_root);
+    /* make map/schedule paths absolute so the copy in /tmp finds them */
+    static char a[70000], b[70000];
+    snprintf(a, sizeof a, "%s", src);
+    for (int k = 0; k < 4; ++k) {
+        replace(a, "\"../maps/", abs_maps, b, sizeof b);
+        snprintf(a, sizeof a, "%s", b);
+    }
+    char sch[700];
+    snprintf(sch, sizeof sch, "schedules = \"%s/data/engines/ej200_class_sched.cfg\";", g_root);
+    replace(a, "schedules = \"ej200_class_sched.cfg\";", sch, b, sizeof b);
+    snprintf(a, sizeof a, "%s", b);
+    replace(a, "w2_kgps = 76.0;", "", t, sizeof t);
+    expect_error(t, "key 'engine.design.w2_kgps': missing");
+    replace(a, "w2_kgps = 76.0;", "w2_kgps = -5.0;", t, sizeof t);
+    expect_error(t, "engine.design.w2_kgps': value -5 outside");
+    replace(a, "w2_kgps = 76.0;", "w2_kgps = \"many\";", t, sizeof t);
+    expect_error(t, "must be a number");
+    replace(a, "w2_kgps = 76.0;", "w2_kgps = = 76.0;", t, sizeof t);
+    expect_error(t, "syntax error");
+    replace(a, "dest = \"hpt_out\"", "dest = \"somewhere\"", t, sizeof t);
+    expect_error(t, "dest': must be hpt_in");
+    replace(a, "fan_axi5.cfg", "no_such_map.cfg", t, sizeof t);
+    char err[512];
+    static mdl_engine_data_t d;
+    char f[] = "/tmp/pssm_engine_nomap.cfg";
+    FILE *fp = fopen(f, "w");
+    fputs(t, fp);
+    fclose(fp);
+    assert_int_not_equal(mdl_engine_data_load(f, &d, err, sizeof err), 0);
+    remove(f);
+    assert_non_null(strstr(err, "no_such_map.cfg:0: cannot read file"));
+    /* the line number is the one of the offending key */
+    replace(a, "eta_hpc = 0.865;", "eta_hpc = 1.865;", t, sizeof t);
+    int line = 1;
+    for (char *q = t; *q && q < strstr(t, "eta_hpc = 1.865"); ++q) {
+        line += *q == '\n';
+    }
+    char needle[64];
+    snprintf(needle, sizeof needle, "bad.cfg:%d: key 'engine.design.eta_hpc'", line);
+    expect_error(t, needle);
+}
+
+/* sparse, fixed Jacobian pattern */
+static void test_jacobian_pattern(void **state)
+{
+    (void)state;
+    int n, nnz;
+    const int *ap, *ai;
+    assert_int_equal(mdl_engine_jac_pattern(&g_eng, &n, &nnz, &ap, &ai), 0);
+    assert_int_equal(n, mdl_engine_n_unknowns());
+    printf("# Jacobian %d x %d, %d non-zeros (%.1f %%)\n", n, n, nnz, 100.0 * nnz / (n * n));
+    assert_true(nnz < 0.25 * n * n);
+    assert_int_equal(ap[n], nnz);
+}
+
+/* a point that cannot run is reported, not hidden */
+static void test_nonconvergence_report(void **state)
+{
+    (void)state;
+    mdl_engine_in_t in;
+    mdl_engine_design_inputs(&g_eng, &in);
+    in.wf_kgps = 0.0; /* no fuel, static: no steady running point exists */
+    mdl_engine_out_t o;
+    mdl_solve_status_t st;
+    assert_int_not_equal(mdl_engine_solve_steady(&g_eng, &in, false, &o, &st), 0);
+    assert_false(st.converged);
+    assert_true(strlen(st.worst_name) > 0);
+    assert_non_null(strstr(st.message, st.worst_name));
+    /* and the model recovers on the next good point */
+    mdl_engine_design_inputs(&g_eng, &in);
+    assert_int_equal(mdl_engine_solve_steady(&g_eng, &in, false, &o, &st), 0);
+}
+
+/* no allocation per point after init */
+static void test_no_alloc_after_init(void **state)
+{
+    (void)state;
+#if COUNT_ALLOCS
+    mdl_engine_out_t o;
+    solve_pla(0, 0, 60.0, &o, false);
+    long before = g_allocs;
+    for (int k = 0; k < 20; ++k) {
+        assert_int_equal(solve_pla(3000.0 * (k % 4), 0.2 * (k % 5), 30.0 + 4.0 * k, &o, k % 2), 0);
+    }
+    long after = g_allocs;
+    printf("# allocations during 20 points: %ld\n", after - before);
+    assert_int_equal(after - before, 0);
+#else
+    skip();
+#endif
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_gas_properties),        cmocka_unit_test(test_isa),
+        cmocka_unit_test(test_compressor_balance),    cmocka_unit_test(test_burner_reheat_balance),
+        cmocka_unit_test(test_turbine_mixer_balance), cmocka_unit_test(test_entropy_engine),
+        cmocka_unit_test(test_ideal_components),      cmocka_unit_test(test_design_point),
+        cmocka_unit_test(test_calibration),           cmocka_unit_test(test_envelope),
+        cmocka_unit_test(test_second_engine),         cmocka_unit_test(test_bad_files),
+        cmocka_unit_test(test_jacobian_pattern),      cmocka_unit_test(test_nonconvergence_report),
+        cmocka_unit_test(test_no_alloc_after_init),
+    };
+    return cmocka_run_group_tests(tests, setup_engine, teardown_engine);
+}
