@@ -521,7 +521,7 @@ static void guess_lookup(const mdl_engine_t *e, const mdl_engine_in_t *in, doubl
 /* ---------------- steady-state point ---------------- */
 static int solve_current(mdl_engine_t *e, double *x, mdl_solve_status_t *st, int *iters)
 {
-    int rc = mdl_solver_newton(e, x, 60, 1e-10, st);
+    int rc = mdl_solver_newton(e, x, 60, 1e-9, st);
     *iters += st->iterations;
     return rc;
 }
@@ -752,4 +752,9 @@ int mdl_engine_guess_table_valid(const mdl_engine_t *e, int *n_total)
     }
     *n_total = G_NALT * G_NMACH * G_NPLA;
     return n;
+}
+
+void mdl_engine_last_x(mdl_engine_t *e, double *x)
+{
+    normalise(e, e->xn_last, x, true);
 }

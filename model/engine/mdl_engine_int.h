@@ -43,5 +43,7 @@ void mdl_solver_outputs(mdl_engine_t *e, const double *x, mdl_engine_out_t *out)
 xkind_t mdl_solver_kind(int i);
 double mdl_solver_scale(const mdl_engine_t *e, int i);
 int mdl_station_of_tear(int t);
+/* physical unknowns of the last converged point (benchmarks, transient start) */
+void mdl_engine_last_x(mdl_engine_t *e, double *x);
 
 #endif

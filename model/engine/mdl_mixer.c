@@ -71,15 +71,29 @@ void mdl_mixer_kernel(const mdl_station_t *core, const mdl_station_t *byp, doubl
     double g = mdl_gas_gamma(m.tt_k, m.far), r = mdl_gas_r(m.far);
     /* G(M) = W sqrt(R Tt) / I = M sqrt(g (1 + (g-1)/2 M^2)) / (1 + g M^2) */
     double target = m.w_kgps * sqrt(r * m.tt_k) / imp;
-    double lo = 0.0, hi = 1.0, mm = 0.5;
-    for (int i = 0; i < 60; ++i) {
-        mm = 0.5 * (lo + hi);
-        double gv = mm * sqrt(g * (1.0 + 0.5 * (g - 1.0) * mm * mm)) / (1.0 + g * mm * mm);
-        if (gv < target) {
+    /* G is increasing on [0, 1]: safeguarded Newton (bisection fallback) */
+    double lo = 0.0, hi = 1.0, mm = 0.4;
+    for (int i = 0; i < 40; ++i) {
+        double q = 1.0 + 0.5 * (g - 1.0) * mm * mm, den = 1.0 + g * mm * mm;
+        double gv = mm * sqrt(g * q) / den;
+        double f = gv - target;
+        if (f < 0.0) {
             lo = mm;
         } else {
             hi = mm;
         }
+        /* dG/dM */
+        double dg = sqrt(g * q) / den + mm * sqrt(g) * 0.5 / sqrt(q) * (g - 1.0) * mm / den -
+                    mm * sqrt(g * q) * 2.0 * g * mm / (den * den);
+        double next = dg > 0.0 ? mm - f / dg : 0.5 * (lo + hi);
+        if (!(next > lo && next < hi)) {
+            next = 0.5 * (lo + hi);
+        }
+        if (fabs(next - mm) < 1e-13) {
+            mm = next;
+            break;
+        }
+        mm = next;
     }
     double ps = imp / (a * (1.0 + g * mm * mm));
     m.pt_pa = ps * pow(1.0 + 0.5 * (g - 1.0) * mm * mm, g / (g - 1.0)) * (1.0 - dp_rel);

@@ -382,6 +382,30 @@ int main(int argc, char **argv)
             rc = mdl_engine_solve_steady(&eng, &in, false, &o, &st) == 0 ? 0 : 1;
             json ? print_json(&eng, &in, &o, &st) : print_table(&eng, &in, &o, &st);
         }
+    } else if (strcmp(cmd, "pattern") == 0) {
+        int n, nnz;
+        const int *ap, *ai;
+        mdl_engine_jac_pattern(&eng, &n, &nnz, &ap, &ai);
+        static char grid[128][129];
+        for (int i = 0; i < n; ++i) {
+            memset(grid[i], '.', (size_t)n);
+            grid[i][n] = '\0';
+        }
+        for (int j = 0; j < n; ++j) {
+            for (int q = ap[j]; q < ap[j + 1]; ++q) {
+                grid[ai[q]][j] = 'x';
+            }
+        }
+        printf("Jacobian %d x %d, %d non-zeros; rows = residuals, columns = unknowns\n", n, n,
+               nnz);
+        for (int i = 0; i < n; ++i) {
+            printf("%-12s %s\n", mdl_engine_residual_name(i), grid[i]);
+        }
+        printf("columns:");
+        for (int j = 0; j < n; ++j) {
+            printf(" %d=%s", j, mdl_engine_unknown_name(j));
+        }
+        printf("\n");
     } else if (strcmp(cmd, "sweep") == 0) {
         if (!outdir) {
             fprintf(stderr, "pssm_deck: sweep needs -o OUTDIR\n");
