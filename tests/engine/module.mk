@@ -1,0 +1,2 @@
+# tests/engine: script tests of the engine tools
+SCRIPT_TESTS += tests/engine/test_deck.sh
