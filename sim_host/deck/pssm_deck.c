@@ -396,8 +396,7 @@ int main(int argc, char **argv)
                 grid[ai[q]][j] = 'x';
             }
         }
-        printf("Jacobian %d x %d, %d non-zeros; rows = residuals, columns = unknowns\n", n, n,
-               nnz);
+        printf("Jacobian %d x %d, %d non-zeros; rows = residuals, columns = unknowns\n", n, n, nnz);
         for (int i = 0; i < n; ++i) {
             printf("%-12s %s\n", mdl_engine_residual_name(i), grid[i]);
         }

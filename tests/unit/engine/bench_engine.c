@@ -111,9 +111,9 @@ int main(int argc, char **argv)
         bench_region(mode, n, t);
         qsort(t, (size_t)n, sizeof t[0], cmp);
         if (mode < 2) {
-            printf("| %s | %.1f us | %.1f us | %.2f | %.1f | %d |\n", names[mode],
-                   1e6 * t[n / 2], 1e6 * t[(9 * n) / 10], (double)stats_iter / n,
-                   (double)stats_passes / n, stats_fail);
+            printf("| %s | %.1f us | %.1f us | %.2f | %.1f | %d |\n", names[mode], 1e6 * t[n / 2],
+                   1e6 * t[(9 * n) / 10], (double)stats_iter / n, (double)stats_passes / n,
+                   stats_fail);
         } else {
             printf("| %s | %.2f us | %.2f us | - | 1 | - |\n", names[mode], 1e6 * t[n / 2],
                    1e6 * t[(9 * n) / 10]);
@@ -121,8 +121,9 @@ int main(int argc, char **argv)
     }
     int nv, nt;
     nv = mdl_engine_guess_table_valid(&g_e, &nt);
-    printf("\nGuess table: %d of %d cells converged at init. Goals: warm <= 200 us, cold <= 2 ms.\n",
-           nv, nt);
+    printf(
+        "\nGuess table: %d of %d cells converged at init. Goals: warm <= 200 us, cold <= 2 ms.\n",
+        nv, nt);
     mdl_engine_free(&g_e);
     return 0;
 }
