@@ -526,40 +526,88 @@ static int solve_current(mdl_engine_t *e, double *x, mdl_solve_status_t *st, int
     return rc;
 }
 
-static int solve_pla(mdl_engine_t *e, double *x, mdl_solve_status_t *st, mdl_engine_out_t *out)
+static double lim_value_of(const mdl_engine_t *e, mdl_limiter_t l, double n2_idle)
+{
+    const mdl_sched_t *s = &e->data.sched;
+    switch (l) {
+    case MDL_LIM_N1MAX:
+        return s->n1_max_pct;
+    case MDL_LIM_N2MAX:
+        return s->n2_max_pct;
+    case MDL_LIM_TBT:
+        return s->tbt_max_k;
+    case MDL_LIM_P3:
+        return s->p3_max_pa;
+    case MDL_LIM_IDLE:
+        return n2_idle;
+    case MDL_LIM_FARMIN:
+        return s->far_min;
+    case MDL_LIM_N1DEM:
+    case MDL_LIM_NONE:
+    default:
+        return mdl_sched_n1c_demand(s, e->in.pla_deg);
+    }
+}
+
+static int sign_of(double v)
+{
+    return v > 0.0 ? 1 : (v < 0.0 ? -1 : 0);
+}
+
+/*
+ * Steady-state DECU: find the active fuel law (N1 demand, max limiters with
+ * min-select, idle floors with max-select) and nozzle state (A8 holds the fan
+ * R-line, or sits on a limit).  Warm points start from the neighbour's active
+ * configuration; a clamped nozzle is released when the fan R-line error at
+ * the clamp changes sign (the free solution has crossed back into range).
+ */
+static int solve_pla(mdl_engine_t *e, double *x, mdl_solve_status_t *st, mdl_engine_out_t *out,
+                     bool warm)
 {
     const mdl_sched_t *s = &e->data.sched;
     double pla = e->in.pla_deg;
     double n2_idle = mdl_tab1(&s->idle_n2_pct, e->in.mach);
+    double n1c_dem = mdl_sched_n1c_demand(s, pla);
     e->far_rh_sched =
         mdl_sched_rh_far(s, pla) * e->size.wfr_max_des_kgps / e->size.st_des[MDL_ST_6].w_kgps;
-    e->lim_target = MDL_LIM_N1DEM;
-    e->lim_value = mdl_sched_n1c_demand(s, pla);
-    e->a8_free = true;
     double a8_lo = s->a8_min_frac * e->size.a8_des_m2, a8_hi = s->a8_max_frac * e->size.a8_des_m2;
+    if (warm && e->have_cfg) {
+        e->lim_target = e->cfg_lim;
+        e->a8_free = e->cfg_a8_free;
+        e->in.a8_m2 = e->cfg_a8_m2;
+    } else {
+        e->lim_target = MDL_LIM_N1DEM;
+        e->a8_free = true;
+        e->cfg_a8_sign = 0;
+    }
+    e->lim_value = lim_value_of(e, e->lim_target, n2_idle);
+    if (!e->a8_free) {
+        x[X_A8] = e->in.a8_m2;
+    }
     int iters = 0, rc = -1;
-    for (int pass = 0; pass < 8; ++pass) {
+    bool record_sign = false;
+    for (int pass = 0; pass < 10; ++pass) {
         double x_try[NX];
         memcpy(x_try, x, sizeof x_try);
         rc = solve_current(e, x, st, &iters);
         if (rc != 0) {
-            /* demand outside what the flight condition allows: idle floors
-             * and a fully open nozzle, in that order */
+            /* demand outside what the flight condition allows: the configured
+             * law from scratch, then idle floors and a closed-down nozzle */
             static const struct {
                 mdl_limiter_t lim;
                 bool a8_fixed;
-            } fb[] = {{MDL_LIM_IDLE, false},
+            } fb[] = {{MDL_LIM_N1DEM, false},
+                      {MDL_LIM_IDLE, false},
                       {MDL_LIM_FARMIN, false},
                       {MDL_LIM_IDLE, true},
                       {MDL_LIM_N1DEM, true}};
             for (size_t k = 0; k < sizeof fb / sizeof fb[0] && rc != 0; ++k) {
                 memcpy(x, x_try, sizeof x_try);
                 e->lim_target = fb[k].lim;
-                e->lim_value = fb[k].lim == MDL_LIM_IDLE     ? n2_idle
-                               : fb[k].lim == MDL_LIM_FARMIN ? s->far_min
-                                                             : mdl_sched_n1c_demand(s, pla);
+                e->lim_value = lim_value_of(e, fb[k].lim, n2_idle);
                 e->a8_free = !fb[k].a8_fixed;
                 e->in.a8_m2 = a8_lo;
+                record_sign = fb[k].a8_fixed;
                 if (fb[k].a8_fixed) {
                     x[X_A8] = a8_lo;
                 }
@@ -571,6 +619,11 @@ static int solve_pla(mdl_engine_t *e, double *x, mdl_solve_status_t *st, mdl_eng
         }
         finish_outputs(e, x, out);
         const double tol = 1e-7;
+        double r_free = out->fan_rline - mdl_sched_fan_rline(s, out->n1c_pct);
+        if (!e->a8_free && record_sign) {
+            e->cfg_a8_sign = sign_of(r_free);
+            record_sign = false;
+        }
         double ex[8] = {0};
         ex[MDL_LIM_N1MAX] = out->n1_pct / s->n1_max_pct - 1.0;
         ex[MDL_LIM_N2MAX] = out->n2_pct / s->n2_max_pct - 1.0;
@@ -584,46 +637,43 @@ static int solve_pla(mdl_engine_t *e, double *x, mdl_solve_status_t *st, mdl_eng
                 worst = k;
             }
         }
-        bool changed = false;
+        bool changed = true;
+        bool is_max = e->lim_target >= MDL_LIM_N1MAX && e->lim_target <= MDL_LIM_P3;
+        bool is_floor = e->lim_target == MDL_LIM_IDLE || e->lim_target == MDL_LIM_FARMIN;
         if (worst != 0) {
-            e->lim_target = (mdl_limiter_t)worst;
-            e->lim_value = worst == MDL_LIM_N1MAX   ? s->n1_max_pct
-                           : worst == MDL_LIM_N2MAX ? s->n2_max_pct
-                           : worst == MDL_LIM_TBT   ? s->tbt_max_k
-                                                    : s->p3_max_pa;
-            changed = true;
-        } else if (e->lim_target != MDL_LIM_N1DEM && e->lim_target != MDL_LIM_IDLE &&
-                   e->lim_target != MDL_LIM_FARMIN &&
-                   out->n1c_pct > mdl_sched_n1c_demand(s, pla) * (1.0 + tol)) {
-            /* limiter no longer needed: back to the N1 demand */
-            e->lim_target = MDL_LIM_N1DEM;
-            e->lim_value = mdl_sched_n1c_demand(s, pla);
-            changed = true;
-        } else if (e->lim_target == MDL_LIM_FARMIN &&
-                   out->n1c_pct < mdl_sched_n1c_demand(s, pla) * (1.0 - tol)) {
-            e->lim_target = MDL_LIM_N1DEM; /* floor not active after all */
-            e->lim_value = mdl_sched_n1c_demand(s, pla);
-            changed = true;
-        } else if (e->lim_target != MDL_LIM_FARMIN && e->lim_target != MDL_LIM_IDLE &&
+            e->lim_target = (mdl_limiter_t)worst; /* lowest fuel wins */
+        } else if (is_max && out->n1c_pct > n1c_dem * (1.0 + tol)) {
+            e->lim_target = MDL_LIM_N1DEM; /* limiter no longer needed */
+        } else if (is_floor && out->n1c_pct < n1c_dem * (1.0 - tol)) {
+            e->lim_target = MDL_LIM_N1DEM; /* demand above the floor */
+        } else if (e->lim_target != MDL_LIM_FARMIN && !is_max &&
                    out->st[MDL_ST_4].far < s->far_min * (1.0 - tol)) {
             e->lim_target = MDL_LIM_FARMIN;
-            e->lim_value = s->far_min;
-            changed = true;
-        } else if (e->lim_target != MDL_LIM_IDLE && out->n2_pct < n2_idle * (1.0 - tol)) {
+        } else if (e->lim_target != MDL_LIM_IDLE && !is_max &&
+                   out->n2_pct < n2_idle * (1.0 - tol)) {
             e->lim_target = MDL_LIM_IDLE;
-            e->lim_value = n2_idle;
-            changed = true;
-        }
-        if (e->a8_free && (x[X_A8] < a8_lo || x[X_A8] > a8_hi)) {
+        } else if (e->a8_free && (x[X_A8] < a8_lo || x[X_A8] > a8_hi)) {
             e->a8_free = false;
             e->in.a8_m2 = x[X_A8] < a8_lo ? a8_lo : a8_hi;
-            changed = true;
+            x[X_A8] = e->in.a8_m2;
+            record_sign = true;
+        } else if (!e->a8_free && e->cfg_a8_sign != 0 && sign_of(r_free) == -e->cfg_a8_sign) {
+            e->a8_free = true; /* the free nozzle solution is back inside its range */
+        } else {
+            changed = false;
         }
+        e->lim_value = lim_value_of(e, e->lim_target, n2_idle);
         if (!changed) {
             break;
         }
     }
     st->iterations = iters;
+    if (rc == 0) {
+        e->have_cfg = true;
+        e->cfg_lim = e->lim_target;
+        e->cfg_a8_free = e->a8_free;
+        e->cfg_a8_m2 = e->in.a8_m2;
+    }
     return rc;
 }
 
@@ -652,7 +702,7 @@ int mdl_engine_solve_steady(mdl_engine_t *e, const mdl_engine_in_t *in, bool war
     }
     int rc;
     if (in->mode == MDL_MODE_PLA) {
-        rc = solve_pla(e, x, st, out);
+        rc = solve_pla(e, x, st, out, warm && e->have_last);
     } else {
         int iters = 0;
         rc = solve_current(e, x, st, &iters);

@@ -237,7 +237,12 @@ typedef struct {
     double p_amb_pa, t_amb_k, v0_mps, tt0_k, pt0_pa, tt2_k, pt2_pa;
     /* last converged unknowns (warm start) */
     double xn_last[MDL_NX_MAX]; /* normalised (corrected) unknowns */
-    bool use_guess_table;       /* false while the table itself is being built */
+    /* active steady-state control configuration of the last PLA point */
+    bool have_cfg, cfg_a8_free;
+    mdl_limiter_t cfg_lim;
+    double cfg_a8_m2;
+    int cfg_a8_sign;
+    bool use_guess_table; /* false while the table itself is being built */
     bool have_last;
 } mdl_engine_t;
 

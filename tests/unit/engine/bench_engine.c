@@ -35,10 +35,10 @@ static void point_in(int k, bool warm, mdl_engine_in_t *in)
     memset(in, 0, sizeof *in);
     in->mode = MDL_MODE_PLA;
     in->pw_offtake_w = g_d.pw_offtake_des_w;
-    if (warm) { /* a slow throttle movement at 5 km, Mach 0.8 */
+    if (warm) { /* a slow throttle movement at 5 km, Mach 0.8, on the N1 demand law */
         in->alt_m = 5000.0;
         in->mach = 0.8;
-        in->pla_deg = 30.0 + 0.4 * (double)(k % 100);
+        in->pla_deg = 45.0 + 0.3 * (double)(k % 100);
     } else { /* scattered points */
         in->alt_m = 1500.0 * (double)(k % 9);
         in->mach = 0.1 * (double)((k * 7) % 12);

@@ -349,6 +349,32 @@ static void test_envelope(void **state)
     assert_true(ok >= 0.995 * n);
 }
 
+/* warm starts (carried control configuration) land on the cold-start answer */
+static void test_warm_cold_consistency(void **state)
+{
+    (void)state;
+    const double conds[3][2] = {{5000.0, 0.8}, {0.0, 0.0}, {11000.0, 1.6}};
+    for (int c = 0; c < 3; ++c) {
+        for (int dir = 0; dir < 2; ++dir) {
+            for (int k = 0; k <= 18; ++k) {
+                double pla = dir ? 110.0 - 5.0 * k : 20.0 + 5.0 * k;
+                mdl_engine_out_t w, cold;
+                assert_int_equal(solve_pla(conds[c][0], conds[c][1], pla, &w, true), 0);
+                assert_int_equal(solve_pla(conds[c][0], conds[c][1], pla, &cold, false), 0);
+                if (rel(w.fn_n, cold.fn_n) > 1e-6 || w.limiter != cold.limiter) {
+                    printf("# alt %.0f M %.1f PLA %.0f: warm %.3f N (%d) cold %.3f N (%d)\n",
+                           conds[c][0], conds[c][1], pla, w.fn_n, w.limiter, cold.fn_n,
+                           cold.limiter);
+                }
+                assert_true(rel(w.fn_n, cold.fn_n) < 1e-6);
+                assert_true(rel(w.a8_m2, cold.a8_m2) < 1e-6);
+                /* continue the warm chain from the warm answer */
+                assert_int_equal(solve_pla(conds[c][0], conds[c][1], pla, &w, true), 0);
+            }
+        }
+    }
+}
+
 /* the second engine runs from its own data file */
 static void test_second_engine(void **state)
 {
@@ -520,13 +546,21 @@ static void test_no_alloc_after_init(void **state)
 int main(void)
 {
     const struct CMUnitTest tests[] = {
-        cmocka_unit_test(test_gas_properties),        cmocka_unit_test(test_isa),
-        cmocka_unit_test(test_compressor_balance),    cmocka_unit_test(test_burner_reheat_balance),
-        cmocka_unit_test(test_turbine_mixer_balance), cmocka_unit_test(test_entropy_engine),
-        cmocka_unit_test(test_ideal_components),      cmocka_unit_test(test_design_point),
-        cmocka_unit_test(test_calibration),           cmocka_unit_test(test_envelope),
-        cmocka_unit_test(test_second_engine),         cmocka_unit_test(test_bad_files),
-        cmocka_unit_test(test_jacobian_pattern),      cmocka_unit_test(test_nonconvergence_report),
+        cmocka_unit_test(test_gas_properties),
+        cmocka_unit_test(test_isa),
+        cmocka_unit_test(test_compressor_balance),
+        cmocka_unit_test(test_burner_reheat_balance),
+        cmocka_unit_test(test_turbine_mixer_balance),
+        cmocka_unit_test(test_entropy_engine),
+        cmocka_unit_test(test_ideal_components),
+        cmocka_unit_test(test_design_point),
+        cmocka_unit_test(test_calibration),
+        cmocka_unit_test(test_envelope),
+        cmocka_unit_test(test_warm_cold_consistency),
+        cmocka_unit_test(test_second_engine),
+        cmocka_unit_test(test_bad_files),
+        cmocka_unit_test(test_jacobian_pattern),
+        cmocka_unit_test(test_nonconvergence_report),
         cmocka_unit_test(test_no_alloc_after_init),
     };
     return cmocka_run_group_tests(tests, setup_engine, teardown_engine);
