@@ -24,7 +24,8 @@ double mdl_compressor_kernel(const mdl_station_t *in, double pr, double eff, int
         int d = (int)bl[i].dest;
         w_b[d] += w;
         wh_b[d] += w * hb;
-        wp_b[d] += w * in->pt_pa * pow(pr, bl[i].h_frac);
+        double prb = bl[i].h_frac == 1.0 ? pr : pow(pr, bl[i].h_frac);
+        wp_b[d] += w * in->pt_pa * prb;
         w_off += w;
         pw -= w * (h_out - hb);
     }

@@ -4,42 +4,68 @@
 #include <math.h>
 
 /* Walsh & Fletcher eq. F3.23, dry air, cp in kJ/(kg K) as polynomial in T/1000. */
-static const double k_a[9] = {0.992313, 0.236688,  -1.852148, 6.083152, -8.893933,
-                              7.097112, -3.234725, 0.794571,  -0.081873};
+#define A0 0.992313
+#define A1 0.236688
+#define A2 -1.852148
+#define A3 6.083152
+#define A4 -8.893933
+#define A5 7.097112
+#define A6 -3.234725
+#define A7 0.794571
+#define A8 -0.081873
 /* Walsh & Fletcher eq. F3.24, kerosene combustion products correction. */
-static const double k_b[8] = {-0.718874,  8.747481, -15.863157, 17.254096,
-                              -10.233795, 3.081778, -0.361112,  -0.003919};
+#define B0 -0.718874
+#define B1 8.747481
+#define B2 -15.863157
+#define B3 17.254096
+#define B4 -10.233795
+#define B5 3.081778
+#define B6 -0.361112
+#define B7 -0.003919
 
 #define TZ_MIN 0.15
 #define TZ_MAX 2.2
+#define TZ_REF (MDL_GAS_T_REF_K / 1000.0)
 
-static double poly_cp(const double *c, int n, double tz)
+/* cp, its integral (h, from 0) and int cp/Tz (phi without the c0 ln term), Horner */
+static inline double cpa(double z)
 {
-    double v = 0.0;
-    for (int i = n - 1; i >= 0; --i) {
-        v = v * tz + c[i];
-    }
-    return v;
+    return A0 + z * (A1 + z * (A2 + z * (A3 + z * (A4 + z * (A5 + z * (A6 + z * (A7 + z * A8)))))));
 }
-
-/* integral of cp dTz (per 1000 K) */
-static double poly_h(const double *c, int n, double tz)
+static inline double cpb(double z)
 {
-    double v = 0.0;
-    for (int i = n - 1; i >= 0; --i) {
-        v = v * tz + c[i] / (double)(i + 1);
-    }
-    return v * tz;
+    return B0 + z * (B1 + z * (B2 + z * (B3 + z * (B4 + z * (B5 + z * (B6 + z * B7))))));
 }
-
-/* integral of cp / Tz dTz, without the c0 ln(Tz) term */
-static double poly_phi(const double *c, int n, double tz)
+static inline double ha(double z)
 {
-    double v = 0.0;
-    for (int i = n - 1; i >= 1; --i) {
-        v = v * tz + c[i] / (double)i;
-    }
-    return v * tz;
+    return z *
+           (A0 + z * (A1 / 2 +
+                      z * (A2 / 3 +
+                           z * (A3 / 4 +
+                                z * (A4 / 5 +
+                                     z * (A5 / 6 + z * (A6 / 7 + z * (A7 / 8 + z * (A8 / 9)))))))));
+}
+static inline double hb(double z)
+{
+    return z *
+           (B0 +
+            z * (B1 / 2 +
+                 z * (B2 / 3 +
+                      z * (B3 / 4 + z * (B4 / 5 + z * (B5 / 6 + z * (B6 / 7 + z * (B7 / 8))))))));
+}
+static inline double pa(double z)
+{
+    return z *
+           (A1 +
+            z * (A2 / 2 +
+                 z * (A3 / 3 +
+                      z * (A4 / 4 + z * (A5 / 5 + z * (A6 / 6 + z * (A7 / 7 + z * (A8 / 8))))))));
+}
+static inline double pb(double z)
+{
+    return z *
+           (B1 + z * (B2 / 2 +
+                      z * (B3 / 3 + z * (B4 / 4 + z * (B5 / 5 + z * (B6 / 6 + z * (B7 / 7)))))));
 }
 
 static double fb(double far)
@@ -47,68 +73,67 @@ static double fb(double far)
     return far / (1.0 + far);
 }
 
-/* Raw (kJ, per 1000 K) functions with linear cp continuation outside [TZ_MIN,TZ_MAX]. */
-static double cp_raw(const double *c, int n, double tz)
+/* slope of cp at TZ_MAX, for the linear continuation above the fit range */
+static double dcp_at_max(double f)
 {
-    if (tz > TZ_MAX) {
-        double d = (poly_cp(c, n, TZ_MAX) - poly_cp(c, n, TZ_MAX - 1e-3)) / 1e-3;
-        return poly_cp(c, n, TZ_MAX) + d * (tz - TZ_MAX);
-    }
-    if (tz < TZ_MIN) {
-        return poly_cp(c, n, TZ_MIN);
-    }
-    return poly_cp(c, n, tz);
+    const double d = 1e-3;
+    return ((cpa(TZ_MAX) - cpa(TZ_MAX - d)) + f * (cpb(TZ_MAX) - cpb(TZ_MAX - d))) / d;
 }
 
-static double h_raw(const double *c, int n, double tz)
+/* mixture functions (kJ, per 1000 K), f = burnt-fuel mass fraction */
+static double cp_mix(double z, double f)
 {
-    if (tz > TZ_MAX) {
-        double c0 = poly_cp(c, n, TZ_MAX);
-        double d = (c0 - poly_cp(c, n, TZ_MAX - 1e-3)) / 1e-3;
-        double x = tz - TZ_MAX;
-        return poly_h(c, n, TZ_MAX) + c0 * x + 0.5 * d * x * x;
+    if (z > TZ_MAX) {
+        return cpa(TZ_MAX) + f * cpb(TZ_MAX) + dcp_at_max(f) * (z - TZ_MAX);
     }
-    if (tz < TZ_MIN) {
-        return poly_h(c, n, TZ_MIN) + poly_cp(c, n, TZ_MIN) * (tz - TZ_MIN);
+    if (z < TZ_MIN) {
+        z = TZ_MIN;
     }
-    return poly_h(c, n, tz);
+    return cpa(z) + f * cpb(z);
 }
 
-static double phi_raw(const double *c, int n, double tz)
+static double h_mix(double z, double f)
 {
-    if (tz > TZ_MAX) {
-        double c0 = poly_cp(c, n, TZ_MAX);
-        double d = (c0 - poly_cp(c, n, TZ_MAX - 1e-3)) / 1e-3;
+    if (z > TZ_MAX) {
+        double x = z - TZ_MAX;
+        return ha(TZ_MAX) + f * hb(TZ_MAX) + (cpa(TZ_MAX) + f * cpb(TZ_MAX)) * x +
+               0.5 * dcp_at_max(f) * x * x;
+    }
+    if (z < TZ_MIN) {
+        return ha(TZ_MIN) + f * hb(TZ_MIN) + (cpa(TZ_MIN) + f * cpb(TZ_MIN)) * (z - TZ_MIN);
+    }
+    return ha(z) + f * hb(z);
+}
+
+static double phi_mix(double z, double f)
+{
+    if (z > TZ_MAX) {
+        double c0 = cpa(TZ_MAX) + f * cpb(TZ_MAX), d = dcp_at_max(f);
         /* int (c0 + d (t - T)) / t dt = (c0 - d T) ln(t/T) + d (t - T) */
-        return c[0] * log(TZ_MAX) + poly_phi(c, n, TZ_MAX) + (c0 - d * TZ_MAX) * log(tz / TZ_MAX) +
-               d * (tz - TZ_MAX);
+        return (A0 + f * B0) * log(TZ_MAX) + pa(TZ_MAX) + f * pb(TZ_MAX) +
+               (c0 - d * TZ_MAX) * log(z / TZ_MAX) + d * (z - TZ_MAX);
     }
-    if (tz < TZ_MIN) {
-        return c[0] * log(TZ_MIN) + poly_phi(c, n, TZ_MIN) +
-               poly_cp(c, n, TZ_MIN) * log(tz / TZ_MIN);
+    if (z < TZ_MIN) {
+        return (A0 + f * B0) * log(TZ_MIN) + pa(TZ_MIN) + f * pb(TZ_MIN) +
+               (cpa(TZ_MIN) + f * cpb(TZ_MIN)) * log(z / TZ_MIN);
     }
-    return c[0] * log(tz) + poly_phi(c, n, tz);
+    return (A0 + f * B0) * log(z) + pa(z) + f * pb(z);
 }
 
 double mdl_gas_cp(double t_k, double far)
 {
-    double tz = t_k / 1000.0;
-    return 1000.0 * (cp_raw(k_a, 9, tz) + fb(far) * cp_raw(k_b, 8, tz));
+    return 1000.0 * cp_mix(t_k / 1000.0, fb(far));
 }
 
 double mdl_gas_h(double t_k, double far)
 {
-    static const double tz_ref = MDL_GAS_T_REF_K / 1000.0;
-    double tz = t_k / 1000.0;
-    double ha = h_raw(k_a, 9, tz) - h_raw(k_a, 9, tz_ref);
-    double hb = h_raw(k_b, 8, tz) - h_raw(k_b, 8, tz_ref);
-    return 1.0e6 * (ha + fb(far) * hb);
+    double f = fb(far);
+    return 1.0e6 * (h_mix(t_k / 1000.0, f) - (ha(TZ_REF) + f * hb(TZ_REF)));
 }
 
 double mdl_gas_phi(double t_k, double far)
 {
-    double tz = t_k / 1000.0;
-    return 1000.0 * (phi_raw(k_a, 9, tz) + fb(far) * phi_raw(k_b, 8, tz));
+    return 1000.0 * phi_mix(t_k / 1000.0, fb(far));
 }
 
 double mdl_gas_r(double far)
@@ -134,42 +159,46 @@ double mdl_gas_s(double t_k, double p_pa, double far)
 
 double mdl_gas_t_from_h(double h_jpkg, double far, double t_guess_k)
 {
-    double t = (t_guess_k > 50.0 && t_guess_k < 5000.0) ? t_guess_k : 1000.0;
+    double f = fb(far);
+    double target = h_jpkg * 1e-6 + ha(TZ_REF) + f * hb(TZ_REF);
+    double z = (t_guess_k > 50.0 && t_guess_k < 5000.0) ? t_guess_k / 1000.0 : 1.0;
     for (int i = 0; i < 30; ++i) {
-        double dt = (mdl_gas_h(t, far) - h_jpkg) / mdl_gas_cp(t, far);
-        if (dt > 500.0) {
-            dt = 500.0;
-        } else if (dt < -500.0) {
-            dt = -500.0;
+        double dz = (h_mix(z, f) - target) / cp_mix(z, f);
+        if (dz > 0.5) {
+            dz = 0.5;
+        } else if (dz < -0.5) {
+            dz = -0.5;
         }
-        t -= dt;
-        if (t < 30.0) {
-            t = 30.0;
+        z -= dz;
+        if (z < 0.03) {
+            z = 0.03;
         }
-        if (fabs(dt) < 1e-12 * t) {
+        if (fabs(dz) < 1e-12 * z) {
             break;
         }
     }
-    return t;
+    return 1000.0 * z;
 }
 
 double mdl_gas_t_from_phi(double phi_jpkgk, double far, double t_guess_k)
 {
-    double t = (t_guess_k > 50.0 && t_guess_k < 5000.0) ? t_guess_k : 1000.0;
+    double f = fb(far);
+    double target = phi_jpkgk * 1e-3;
+    double z = (t_guess_k > 50.0 && t_guess_k < 5000.0) ? t_guess_k / 1000.0 : 1.0;
     for (int i = 0; i < 30; ++i) {
-        double d = (mdl_gas_phi(t, far) - phi_jpkgk) / (mdl_gas_cp(t, far) / t);
-        double lim = 0.5 * t;
+        double d = (phi_mix(z, f) - target) * z / cp_mix(z, f);
+        double lim = 0.5 * z;
         if (d > lim) {
             d = lim;
         } else if (d < -lim) {
             d = -lim;
         }
-        t -= d;
-        if (fabs(d) < 1e-12 * t) {
+        z -= d;
+        if (fabs(d) < 1e-12 * z) {
             break;
         }
     }
-    return t;
+    return 1000.0 * z;
 }
 
 double mdl_gas_t_isentropic(double t1_k, double pr, double far)

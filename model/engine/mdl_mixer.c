@@ -20,11 +20,13 @@ static double mach_from_q(double g, double q)
     if (q >= qmax) {
         return 1.0;
     }
+    const double k = 0.5 * (g - 1.0), ex = (g + 1.0) / (2.0 * (g - 1.0));
     double m = q < 0.3 ? q : 0.5;
     for (int i = 0; i < 40; ++i) {
-        double f = qfun(g, m) - q;
-        double dm = 1e-7;
-        double df = (qfun(g, m + dm) - qfun(g, m - dm)) / (2 * dm);
+        double b = 1.0 + k * m * m;
+        double pw = pow(b, -ex - 1.0);
+        double f = m * pw * b - q;
+        double df = pw * (b - 2.0 * ex * k * m * m); /* dq/dM, analytic */
         double step = f / df;
         m -= step;
         if (m > 0.999999) {
