@@ -344,6 +344,8 @@ int mdl_engine_init(mdl_engine_t *e, const mdl_engine_data_t *d, char *err, size
 {
     memset(e, 0, sizeof *e);
     e->data = *d;
+    e->solver_opts.broyden = false;
+    e->solver_opts.refresh_ratio = 0.2;
     if (size_engine(e, err, err_len) != 0) {
         return -1;
     }

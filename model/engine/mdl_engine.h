@@ -222,8 +222,15 @@ typedef struct {
     mdl_engine_out_t out_des;
 } mdl_engine_size_t;
 
+/* iteration scheme (steady: iterate to tolerance; transient: budget of 5) */
+typedef struct {
+    bool broyden;         /* Schubert (sparse Broyden) updates between refreshes */
+    double refresh_ratio; /* refresh by finite differences when |r| contracts less */
+} mdl_solver_opts_t;
+
 typedef struct {
     mdl_engine_data_t data;
+    mdl_solver_opts_t solver_opts;
     mdl_engine_size_t size;
     struct mdl_solver *solver;
     struct mdl_guess_table *guess;

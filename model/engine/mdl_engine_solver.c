@@ -80,6 +80,7 @@ struct mdl_solver {
     double xs[NX], lo[NX], hi[NX], maxstep[NX];
     double r[NX], rt[NX], dx[NX], xt[NX];
     bool have_jac;
+    double jdx[NX], rown[NX];
     int refactor_count, factor_count;
     char rname[NX][24];
 };
@@ -816,6 +817,37 @@ static int factor(mdl_engine_t *e)
     return 0;
 }
 
+/* Schubert's sparse Broyden update: the secant condition row by row,
+ * restricted to the fixed pattern (L. K. Schubert, Math. Comp. 24, 1970). */
+static void schubert_update(mdl_engine_t *e, const double *x0, const double *x1, const double *r0,
+                            const double *r1)
+{
+    struct mdl_solver *s = e->solver;
+    double du[NX];
+    for (int j = 0; j < NX; ++j) {
+        du[j] = (x1[j] - x0[j]) / s->xs[j];
+        s->jdx[j] = 0.0;
+        s->rown[j] = 0.0;
+    }
+    for (int j = 0; j < NX; ++j) {
+        for (int q = s->ap[j]; q < s->ap[j + 1]; ++q) {
+            s->jdx[s->ai[q]] += s->ax[q] * du[j];
+            s->rown[s->ai[q]] += du[j] * du[j];
+        }
+    }
+    for (int j = 0; j < NX; ++j) {
+        if (du[j] == 0.0) {
+            continue;
+        }
+        for (int q = s->ap[j]; q < s->ap[j + 1]; ++q) {
+            int i = s->ai[q];
+            if (s->rown[i] > 1e-300) {
+                s->ax[q] += (r1[i] - r0[i] - s->jdx[i]) * du[j] / s->rown[i];
+            }
+        }
+    }
+}
+
 static double norm2(const double *r)
 {
     double v = 0.0;
@@ -923,11 +955,19 @@ int mdl_solver_newton(mdl_engine_t *e, double *x, int max_iter, double tol, mdl_
             break;
         }
         double ratio = sqrt(fnew / (f > 0.0 ? f : 1e-300));
+        bool poor = !(ratio < e->solver_opts.refresh_ratio);
+        if (e->solver_opts.broyden && !poor) {
+            schubert_update(e, x, s->xt, s->r, s->rt);
+        }
         memcpy(x, s->xt, sizeof(double) * NX);
         memcpy(s->r, s->rt, sizeof(double) * NX);
         f = fnew;
-        /* steady mode: chord steps while they contract well, else refresh */
-        refresh = !(ratio < 0.2 && alpha == 1.0);
+        /* refresh by finite differences when the step contracted poorly;
+         * otherwise keep the (Broyden-updated) Jacobian */
+        refresh = poor;
+        if (!refresh && e->solver_opts.broyden && factor(e) != 0) {
+            refresh = true;
+        }
     }
     st->iterations = it;
     st->passes = passes_x100 / 100;

@@ -375,6 +375,25 @@ static void test_warm_cold_consistency(void **state)
     }
 }
 
+/* the Broyden (Schubert) iteration scheme lands on the same answers */
+static void test_broyden_scheme(void **state)
+{
+    (void)state;
+    const double plas[] = {25.0, 50.0, 75.0, 100.0};
+    for (int k = 0; k < 4; ++k) {
+        mdl_engine_out_t a, b;
+        g_eng.solver_opts.broyden = false;
+        assert_int_equal(solve_pla(4000.0, 0.7, plas[k], &a, false), 0);
+        g_eng.solver_opts.broyden = true;
+        g_eng.solver_opts.refresh_ratio = 0.7;
+        assert_int_equal(solve_pla(4000.0, 0.7, plas[k], &b, false), 0);
+        g_eng.solver_opts.broyden = false;
+        g_eng.solver_opts.refresh_ratio = 0.2;
+        assert_true(rel(a.fn_n, b.fn_n) < 1e-7);
+        assert_true(rel(a.n2_rpm, b.n2_rpm) < 1e-7);
+    }
+}
+
 /* the second engine runs from its own data file */
 static void test_second_engine(void **state)
 {
@@ -546,21 +565,14 @@ static void test_no_alloc_after_init(void **state)
 int main(void)
 {
     const struct CMUnitTest tests[] = {
-        cmocka_unit_test(test_gas_properties),
-        cmocka_unit_test(test_isa),
-        cmocka_unit_test(test_compressor_balance),
-        cmocka_unit_test(test_burner_reheat_balance),
-        cmocka_unit_test(test_turbine_mixer_balance),
-        cmocka_unit_test(test_entropy_engine),
-        cmocka_unit_test(test_ideal_components),
-        cmocka_unit_test(test_design_point),
-        cmocka_unit_test(test_calibration),
-        cmocka_unit_test(test_envelope),
-        cmocka_unit_test(test_warm_cold_consistency),
-        cmocka_unit_test(test_second_engine),
-        cmocka_unit_test(test_bad_files),
-        cmocka_unit_test(test_jacobian_pattern),
-        cmocka_unit_test(test_nonconvergence_report),
+        cmocka_unit_test(test_gas_properties),        cmocka_unit_test(test_isa),
+        cmocka_unit_test(test_compressor_balance),    cmocka_unit_test(test_burner_reheat_balance),
+        cmocka_unit_test(test_turbine_mixer_balance), cmocka_unit_test(test_entropy_engine),
+        cmocka_unit_test(test_ideal_components),      cmocka_unit_test(test_design_point),
+        cmocka_unit_test(test_calibration),           cmocka_unit_test(test_envelope),
+        cmocka_unit_test(test_warm_cold_consistency), cmocka_unit_test(test_broyden_scheme),
+        cmocka_unit_test(test_second_engine),         cmocka_unit_test(test_bad_files),
+        cmocka_unit_test(test_jacobian_pattern),      cmocka_unit_test(test_nonconvergence_report),
         cmocka_unit_test(test_no_alloc_after_init),
     };
     return cmocka_run_group_tests(tests, setup_engine, teardown_engine);
