@@ -157,6 +157,31 @@ static void test_compressor_balance(void **state)
     assert_true(ent(&out) > ent(&in));
 }
 
+static void test_fan_hpc_balance(void **state)
+{
+    (void)state;
+    mdl_station_t in = {70.0, 300.0, 0.9e5, 0.0};
+    mdl_fan_res_t f;
+    mdl_fan_eval(&g_eng, &in, 0.93, 1.8, 0.45, 4.0, &f);
+    assert_true(rel(f.core.w_kgps + f.byp.w_kgps, in.w_kgps) < 1e-12);
+    double e_out =
+        f.core.w_kgps * mdl_gas_h(f.core.tt_k, 0.0) + f.byp.w_kgps * mdl_gas_h(f.byp.tt_k, 0.0);
+    assert_true(rel(e_out, in.w_kgps * mdl_gas_h(in.tt_k, 0.0) + f.pw_w) < 1e-9);
+    mdl_hpc_res_t h;
+    mdl_hpc_eval(&g_eng, &f.core, 0.95, 2.2, &h);
+    double w = h.out.w_kgps, eh = h.out.w_kgps * mdl_gas_h(h.out.tt_k, 0.0);
+    for (int d = 0; d < MDL_BLEED_NDEST; ++d) {
+        w += h.bleed[d].w_kgps;
+        eh += h.bleed[d].w_kgps * mdl_gas_h(h.bleed[d].tt_k, 0.0);
+    }
+    assert_true(rel(w, f.core.w_kgps) < 1e-12);
+    assert_true(rel(eh, f.core.w_kgps * mdl_gas_h(f.core.tt_k, 0.0) + h.pw_w) < 1e-9);
+    /* closing the guide vanes lowers flow, pressure rise and efficiency */
+    mdl_fan_res_t c;
+    mdl_fan_eval(&g_eng, &in, 0.93, 1.8, 0.45, 14.0, &c);
+    assert_true(c.wc_kgps < f.wc_kgps && c.pr_byp < f.pr_byp && c.eff_byp < f.eff_byp);
+}
+
 static void test_burner_reheat_balance(void **state)
 {
     (void)state;
@@ -565,14 +590,23 @@ static void test_no_alloc_after_init(void **state)
 int main(void)
 {
     const struct CMUnitTest tests[] = {
-        cmocka_unit_test(test_gas_properties),        cmocka_unit_test(test_isa),
-        cmocka_unit_test(test_compressor_balance),    cmocka_unit_test(test_burner_reheat_balance),
-        cmocka_unit_test(test_turbine_mixer_balance), cmocka_unit_test(test_entropy_engine),
-        cmocka_unit_test(test_ideal_components),      cmocka_unit_test(test_design_point),
-        cmocka_unit_test(test_calibration),           cmocka_unit_test(test_envelope),
-        cmocka_unit_test(test_warm_cold_consistency), cmocka_unit_test(test_broyden_scheme),
-        cmocka_unit_test(test_second_engine),         cmocka_unit_test(test_bad_files),
-        cmocka_unit_test(test_jacobian_pattern),      cmocka_unit_test(test_nonconvergence_report),
+        cmocka_unit_test(test_gas_properties),
+        cmocka_unit_test(test_isa),
+        cmocka_unit_test(test_compressor_balance),
+        cmocka_unit_test(test_fan_hpc_balance),
+        cmocka_unit_test(test_burner_reheat_balance),
+        cmocka_unit_test(test_turbine_mixer_balance),
+        cmocka_unit_test(test_entropy_engine),
+        cmocka_unit_test(test_ideal_components),
+        cmocka_unit_test(test_design_point),
+        cmocka_unit_test(test_calibration),
+        cmocka_unit_test(test_envelope),
+        cmocka_unit_test(test_warm_cold_consistency),
+        cmocka_unit_test(test_broyden_scheme),
+        cmocka_unit_test(test_second_engine),
+        cmocka_unit_test(test_bad_files),
+        cmocka_unit_test(test_jacobian_pattern),
+        cmocka_unit_test(test_nonconvergence_report),
         cmocka_unit_test(test_no_alloc_after_init),
     };
     return cmocka_run_group_tests(tests, setup_engine, teardown_engine);
