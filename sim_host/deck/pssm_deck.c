@@ -3,7 +3,7 @@
  *
  *   pssm_deck [-e ENGINE.cfg] design [--json]
  *   pssm_deck [-e ENGINE.cfg] point --alt M --mach M [--disa K]
- *             (--pla DEG | --wf KGPS [--wfr KGPS] [--vigv DEG] [--a8 M2]) [--json]
+ *             (--pla DEG | --wf KGPS [--wfr KGPS] [--vigv DEG] [--a8 M2]) [--pw W] [--json]
  *   pssm_deck [-e ENGINE.cfg] sweep -o OUTDIR     (CSV + gnuplot PNGs)
  *
  * JSON keys (SI units) are documented in docs/engine.md.
@@ -281,11 +281,12 @@ static int sweep(mdl_engine_t *e, const char *dir)
 
 static void usage(void)
 {
-    fprintf(stderr, "usage: pssm_deck [-e ENGINE.cfg] design [--json]\n"
-                    "       pssm_deck [-e ENGINE.cfg] point --alt M --mach M [--disa K]\n"
-                    "                 (--pla DEG | --wf KGPS [--wfr KGPS] [--vigv DEG] [--a8 M2]) "
-                    "[--json]\n"
-                    "       pssm_deck [-e ENGINE.cfg] sweep -o OUTDIR\n");
+    fprintf(stderr,
+            "usage: pssm_deck [-e ENGINE.cfg] design [--json]\n"
+            "       pssm_deck [-e ENGINE.cfg] point --alt M --mach M [--disa K]\n"
+            "                 (--pla DEG | --wf KGPS [--wfr KGPS] [--vigv DEG] [--a8 M2]) [--pw W] "
+            "[--json]\n"
+            "       pssm_deck [-e ENGINE.cfg] sweep -o OUTDIR\n");
 }
 
 static int num_arg(const char *s, double *v)
@@ -302,7 +303,7 @@ int main(int argc, char **argv)
     const char *cmd = NULL, *outdir = NULL;
     bool json = false, have_pla = false, have_wf = false;
     mdl_engine_in_t in = {0};
-    double vigv = NAN, a8 = NAN;
+    double vigv = NAN, a8 = NAN, pw = NAN;
     for (int i = 1; i < argc; ++i) {
         const char *a = argv[i];
         double *tgt = NULL;
@@ -330,6 +331,8 @@ int main(int argc, char **argv)
             tgt = &vigv;
         } else if (strcmp(a, "--a8") == 0) {
             tgt = &a8;
+        } else if (strcmp(a, "--pw") == 0) {
+            tgt = &pw;
         } else if (!cmd && a[0] != '-') {
             cmd = a;
         } else {
@@ -371,7 +374,7 @@ int main(int argc, char **argv)
             fprintf(stderr, "pssm_deck: point needs either --pla or --wf\n");
             rc = 2;
         } else {
-            in.pw_offtake_w = data.pw_offtake_des_w;
+            in.pw_offtake_w = isnan(pw) ? data.pw_offtake_des_w : pw;
             if (have_pla) {
                 in.mode = MDL_MODE_PLA;
             } else {
