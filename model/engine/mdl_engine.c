@@ -810,3 +810,32 @@ void mdl_engine_last_x(mdl_engine_t *e, double *x)
 {
     normalise(e, e->xn_last, x, true);
 }
+
+int mdl_engine_solve_fixed_speeds(mdl_engine_t *e, const mdl_engine_in_t *in, double n1_rpm,
+                                  double n2_rpm, mdl_engine_out_t *out, mdl_solve_status_t *st)
+{
+    double x[NX], xn[NX];
+    if (in->mode != MDL_MODE_HANDLES) {
+        memset(st, 0, sizeof *st);
+        snprintf(st->message, sizeof st->message, "fixed-speed scheme needs handles mode");
+        return -1;
+    }
+    set_boundary(e, in);
+    if (e->have_last) {
+        memcpy(xn, e->xn_last, sizeof xn);
+    } else {
+        guess_lookup(e, in, xn);
+    }
+    normalise(e, xn, x, true);
+    x[X_WF] = in->wf_kgps;
+    x[X_A8] = in->a8_m2;
+    e->fixed_speeds = true;
+    e->n1_fixed_rel = n1_rpm / e->data.des_n1_rpm;
+    e->n2_fixed_rel = n2_rpm / e->data.des_n2_rpm;
+    x[X_N1] = e->n1_fixed_rel;
+    x[X_N2] = e->n2_fixed_rel;
+    int rc = mdl_solver_newton(e, x, 60, 1e-9, st);
+    finish_outputs(e, x, out);
+    e->fixed_speeds = false;
+    return rc;
+}

@@ -183,6 +183,7 @@ typedef struct {
     double wf_kgps, wfr_kgps, wf_total_kgps, sfc_gpkns;
     double tbt_k, t3_k, p3_pa, t41_k;
     double pw_fan_w, pw_hpc_w, pw_hpt_w, pw_lpt_w, pw_offtake_w;
+    double pw_hp_net_w, pw_lp_net_w; /* shaft power surplus (0 in steady state) */
     double eta_burner, eta_rh, nozzle_npr;
     bool nozzle_choked;
     double p_amb_pa, t_amb_k, v0_mps;
@@ -249,6 +250,9 @@ typedef struct {
     mdl_limiter_t cfg_lim;
     double cfg_a8_m2;
     int cfg_a8_sign;
+    /* fixed-speed scheme (transient): N1, N2 given, shaft surplus is an output */
+    bool fixed_speeds;
+    double n1_fixed_rel, n2_fixed_rel;
     bool use_guess_table; /* false while the table itself is being built */
     bool have_last;
 } mdl_engine_t;
@@ -265,6 +269,13 @@ void mdl_engine_free(mdl_engine_t *e);
  * the guess table.  Returns 0 when converged. */
 int mdl_engine_solve_steady(mdl_engine_t *e, const mdl_engine_in_t *in, bool warm,
                             mdl_engine_out_t *out, mdl_solve_status_t *st);
+
+/* Fixed-speed point: the transient scheme's matching problem (same unknowns,
+ * residuals and pattern; the two shaft rows hold N1, N2 at the given speeds and
+ * out->pw_hp_net_w / pw_lp_net_w return the power surplus that accelerates
+ * each spool).  Handles mode only.  Starts from the last converged point. */
+int mdl_engine_solve_fixed_speeds(mdl_engine_t *e, const mdl_engine_in_t *in, double n1_rpm,
+                                  double n2_rpm, mdl_engine_out_t *out, mdl_solve_status_t *st);
 
 /* Inputs that reproduce the design point (handles mode). */
 void mdl_engine_design_inputs(const mdl_engine_t *e, mdl_engine_in_t *in);

@@ -79,7 +79,6 @@ struct mdl_solver {
     klu_common common;
     double xs[NX], lo[NX], hi[NX], maxstep[NX];
     double r[NX], rt[NX], dx[NX], xt[NX];
-    bool have_jac;
     double jdx[NX], rown[NX];
     int refactor_count, factor_count;
     char rname[NX][24];
@@ -294,8 +293,10 @@ static void blk_hpt(mdl_engine_t *e, const double *x, double *r, mdl_engine_out_
     mdl_turb_res_t t;
     mdl_turbine_eval(e, true, &in, &c1, &c2, x[X_N2], x[X_BH], &t);
     r[R_HPT_FLOW] = (t.wmap_kgps - t.rotor_in.w_kgps) / e->size.st_des[MDL_ST_41].w_kgps;
-    r[R_HP_SHAFT] =
-        (t.pw_w * e->data.eta_mech_hp - x[X_PWHPC] - e->in.pw_offtake_w) / e->size.pw_hpc_des_w;
+    double hp_net = t.pw_w * e->data.eta_mech_hp - x[X_PWHPC] - e->in.pw_offtake_w;
+    /* steady scheme: power balance; fixed-speed (transient) scheme: N2 given,
+     * the imbalance is an output (torque = P / omega) */
+    r[R_HP_SHAFT] = e->fixed_speeds ? x[X_N2] - e->n2_fixed_rel : hp_net / e->size.pw_hpc_des_w;
     rst(e, r, R_ST45, &t.out, x, T_45);
     if (o) {
         o->st[MDL_ST_41] = t.rotor_in;
@@ -304,6 +305,7 @@ static void blk_hpt(mdl_engine_t *e, const double *x, double *r, mdl_engine_out_
         o->hpt_eff = t.eff;
         o->hpt_np_map = t.np_map;
         o->pw_hpt_w = t.pw_w;
+        o->pw_hp_net_w = hp_net;
         o->tbt_k = tbt_of(e, &t.rotor_in, &c1);
     }
 }
@@ -315,13 +317,15 @@ static void blk_lpt(mdl_engine_t *e, const double *x, double *r, mdl_engine_out_
     mdl_turb_res_t t;
     mdl_turbine_eval(e, false, &in, &none, &c3, x[X_N1], x[X_BL], &t);
     r[R_LPT_FLOW] = (t.wmap_kgps - t.rotor_in.w_kgps) / e->size.st_des[MDL_ST_45].w_kgps;
-    r[R_LP_SHAFT] = (t.pw_w * e->data.eta_mech_lp - x[X_PWFAN]) / e->size.pw_fan_des_w;
+    double lp_net = t.pw_w * e->data.eta_mech_lp - x[X_PWFAN];
+    r[R_LP_SHAFT] = e->fixed_speeds ? x[X_N1] - e->n1_fixed_rel : lp_net / e->size.pw_fan_des_w;
     rst(e, r, R_ST5, &t.out, x, T_5);
     if (o) {
         o->lpt_pr = t.pr;
         o->lpt_eff = t.eff;
         o->lpt_np_map = t.np_map;
         o->pw_lpt_w = t.pw_w;
+        o->pw_lp_net_w = lp_net;
     }
 }
 

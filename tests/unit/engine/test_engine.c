@@ -419,6 +419,40 @@ static void test_broyden_scheme(void **state)
     }
 }
 
+/* the transient scheme's matching problem on the same pattern: at the steady
+ * speeds the shaft surplus vanishes; above them the spools decelerate */
+static void test_fixed_speed_scheme(void **state)
+{
+    (void)state;
+    mdl_engine_in_t in = {0};
+    in.alt_m = 3000.0;
+    in.mach = 0.5;
+    in.mode = MDL_MODE_HANDLES;
+    in.wf_kgps = 0.8;
+    in.vigv_deg = 3.0;
+    in.a8_m2 = g_eng.size.a8_des_m2;
+    in.pw_offtake_w = g_data.pw_offtake_des_w;
+    mdl_engine_out_t ss, fx;
+    mdl_solve_status_t st;
+    assert_int_equal(mdl_engine_solve_steady(&g_eng, &in, false, &ss, &st), 0);
+    assert_int_equal(mdl_engine_solve_fixed_speeds(&g_eng, &in, ss.n1_rpm, ss.n2_rpm, &fx, &st), 0);
+    assert_true(fabs(fx.pw_hp_net_w) < 1e-6 * g_eng.size.pw_hpc_des_w);
+    assert_true(fabs(fx.pw_lp_net_w) < 1e-6 * g_eng.size.pw_fan_des_w);
+    assert_true(rel(fx.fn_n, ss.fn_n) < 1e-7);
+    /* each spool above its balance speed decelerates, below it accelerates */
+    const double f[2] = {1.02, 0.98};
+    for (int k = 0; k < 2; ++k) {
+        assert_int_equal(
+            mdl_engine_solve_fixed_speeds(&g_eng, &in, ss.n1_rpm, ss.n2_rpm * f[k], &fx, &st), 0);
+        printf("# N2 x%.2f: HP surplus %.1f kW\n", f[k], fx.pw_hp_net_w / 1e3);
+        assert_true(k == 0 ? fx.pw_hp_net_w < 0.0 : fx.pw_hp_net_w > 0.0);
+        assert_int_equal(
+            mdl_engine_solve_fixed_speeds(&g_eng, &in, ss.n1_rpm * f[k], ss.n2_rpm, &fx, &st), 0);
+        printf("# N1 x%.2f: LP surplus %.1f kW\n", f[k], fx.pw_lp_net_w / 1e3);
+        assert_true(k == 0 ? fx.pw_lp_net_w < 0.0 : fx.pw_lp_net_w > 0.0);
+    }
+}
+
 /* the second engine runs from its own data file */
 static void test_second_engine(void **state)
 {
@@ -603,6 +637,7 @@ int main(void)
         cmocka_unit_test(test_envelope),
         cmocka_unit_test(test_warm_cold_consistency),
         cmocka_unit_test(test_broyden_scheme),
+        cmocka_unit_test(test_fixed_speed_scheme),
         cmocka_unit_test(test_second_engine),
         cmocka_unit_test(test_bad_files),
         cmocka_unit_test(test_jacobian_pattern),
