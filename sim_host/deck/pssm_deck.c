@@ -81,6 +81,16 @@ static void print_table(const mdl_engine_t *e, const mdl_engine_in_t *in, const 
     }
 }
 
+/* JSON number, or null when not finite (JSON has no NaN) */
+static void jnum(const char *k, double v)
+{
+    if (isfinite(v)) {
+        printf("\"%s\":%.9g,", k, v);
+    } else {
+        printf("\"%s\":null,", k);
+    }
+}
+
 static void print_json(const mdl_engine_t *e, const mdl_engine_in_t *in, const mdl_engine_out_t *o,
                        const mdl_solve_status_t *st)
 {
@@ -97,7 +107,7 @@ static void print_json(const mdl_engine_t *e, const mdl_engine_in_t *in, const m
                mdl_station_names[i], s->w_kgps, s->tt_k, s->pt_pa, s->far);
     }
     printf("},");
-#define J(k, v) printf("\"%s\":%.9g,", k, (double)(v))
+#define J(k, v) jnum(k, (double)(v))
     J("n1_rpm", o->n1_rpm);
     J("n2_rpm", o->n2_rpm);
     J("n1_pct", o->n1_pct);
