@@ -453,6 +453,36 @@ static void test_fixed_speed_scheme(void **state)
     }
 }
 
+/* open-loop handles taken from a scheduled point reproduce it from a cold start */
+static void test_handles_reproduce_pla(void **state)
+{
+    (void)state;
+    const double pts[6][3] = {{0, 0, 30},       {0, 0.6, 100},    {5000, 0.9, 60},
+                              {9000, 1.4, 110}, {12000, 0.8, 50}, {15000, 1.8, 75}};
+    for (int k = 0; k < 6; ++k) {
+        mdl_engine_out_t p, h;
+        assert_int_equal(solve_pla(pts[k][0], pts[k][1], pts[k][2], &p, false), 0);
+        mdl_engine_in_t in = {0};
+        in.alt_m = pts[k][0];
+        in.mach = pts[k][1];
+        in.mode = MDL_MODE_HANDLES;
+        in.wf_kgps = p.wf_kgps;
+        in.wfr_kgps = p.wfr_kgps;
+        in.vigv_deg = p.vigv_deg;
+        in.a8_m2 = p.a8_m2;
+        in.pw_offtake_w = g_data.pw_offtake_des_w;
+        mdl_solve_status_t st;
+        int rc = mdl_engine_solve_steady(&g_eng, &in, false, &h, &st);
+        if (rc != 0 || rel(h.fn_n, p.fn_n) > 1e-6) {
+            printf("# handles at alt %.0f M %.1f PLA %.0f: rc %d %s FN %.1f vs %.1f\n", pts[k][0],
+                   pts[k][1], pts[k][2], rc, st.message, h.fn_n, p.fn_n);
+        }
+        assert_int_equal(rc, 0);
+        assert_true(rel(h.fn_n, p.fn_n) < 1e-6);
+        assert_true(rel(h.n1_rpm, p.n1_rpm) < 1e-6 && rel(h.n2_rpm, p.n2_rpm) < 1e-6);
+    }
+}
+
 /* the second engine runs from its own data file */
 static void test_second_engine(void **state)
 {
@@ -638,6 +668,7 @@ int main(void)
         cmocka_unit_test(test_warm_cold_consistency),
         cmocka_unit_test(test_broyden_scheme),
         cmocka_unit_test(test_fixed_speed_scheme),
+        cmocka_unit_test(test_handles_reproduce_pla),
         cmocka_unit_test(test_second_engine),
         cmocka_unit_test(test_bad_files),
         cmocka_unit_test(test_jacobian_pattern),
