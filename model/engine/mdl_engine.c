@@ -679,8 +679,8 @@ static int solve_pla(mdl_engine_t *e, double *x, mdl_solve_status_t *st, mdl_eng
     return rc;
 }
 
-int mdl_engine_solve_steady(mdl_engine_t *e, const mdl_engine_in_t *in, bool warm,
-                            mdl_engine_out_t *out, mdl_solve_status_t *st)
+static int solve_steady_once(mdl_engine_t *e, const mdl_engine_in_t *in, bool warm,
+                             mdl_engine_out_t *out, mdl_solve_status_t *st)
 {
     double x[NX], xn[NX];
     set_boundary(e, in);
@@ -722,6 +722,41 @@ int mdl_engine_solve_steady(mdl_engine_t *e, const mdl_engine_in_t *in, bool war
     if (rc == 0) {
         normalise(e, x, e->xn_last, false);
         e->have_last = true;
+    }
+    return rc;
+}
+
+int mdl_engine_solve_steady(mdl_engine_t *e, const mdl_engine_in_t *in, bool warm,
+                            mdl_engine_out_t *out, mdl_solve_status_t *st)
+{
+    bool from_last = warm && e->have_last;
+    int rc = solve_steady_once(e, in, warm, out, st);
+    if (rc != 0 && from_last && e->use_guess_table) {
+        /* the neighbour was too far: start again from the guess table */
+        int it = st->iterations, jr = st->jac_refreshes, ps = st->passes;
+        rc = solve_steady_once(e, in, false, out, st);
+        st->iterations += it;
+        st->jac_refreshes += jr;
+        st->passes += ps;
+    }
+    if (rc != 0 && in->mode == MDL_MODE_PLA && e->use_guess_table) {
+        /* continuation in PLA from a dry anchor (the guess table is ISA) */
+        const mdl_sched_t *s = &e->data.sched;
+        const double anchors[2] = {s->pla_max_dry_deg,
+                                   0.5 * (s->pla_idle_deg + s->pla_max_dry_deg)};
+        for (int a = 0; a < 2 && rc != 0; ++a) {
+            mdl_engine_in_t c = *in;
+            double p0 = in->pla_deg < anchors[a] ? in->pla_deg : anchors[a];
+            c.pla_deg = p0;
+            if (solve_steady_once(e, &c, false, out, st) != 0) {
+                continue;
+            }
+            rc = 0;
+            for (int k = 1; k <= 4 && rc == 0; ++k) {
+                c.pla_deg = p0 + (in->pla_deg - p0) * k / 4.0;
+                rc = solve_steady_once(e, &c, true, out, st);
+            }
+        }
     }
     return rc;
 }

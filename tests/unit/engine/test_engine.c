@@ -374,6 +374,40 @@ static void test_envelope(void **state)
     assert_true(ok >= 0.995 * n);
 }
 
+/* seeded random points over the envelope with temperature deviations, jumping
+ * warm and cold: >= 99.5 % converge, no NaN, failures reported */
+static void test_random_points(void **state)
+{
+    (void)state;
+    uint32_t seed = 12345u;
+#define RND() ((seed = seed * 1664525u + 1013904223u), (double)(seed >> 8) / 16777216.0)
+    int n = 800, ok = 0;
+    for (int k = 0; k < n; ++k) {
+        mdl_engine_in_t in = {0};
+        in.alt_m = 15000.0 * RND();
+        double mmax = 1.2 + 0.8 * (in.alt_m > 11000.0 ? 1.0 : in.alt_m / 11000.0);
+        double mmin = in.alt_m > 12500.0 ? 0.6 : 0.0;
+        in.mach = mmin + (mmax - mmin) * RND();
+        in.disa_k = -20.0 + 50.0 * RND();
+        in.mode = MDL_MODE_PLA;
+        in.pla_deg = 20.0 + 90.0 * RND();
+        in.pw_offtake_w = g_data.pw_offtake_des_w * 2.0 * RND();
+        mdl_engine_out_t o;
+        mdl_solve_status_t st;
+        int rc = mdl_engine_solve_steady(&g_eng, &in, k % 2, &o, &st);
+        assert_true(isfinite(o.fn_n) && isfinite(o.n1_pct) && isfinite(o.tbt_k));
+        if (rc == 0) {
+            ++ok;
+        } else {
+            printf("# random failure: alt %.0f Mach %.2f dISA %.1f PLA %.1f: %s\n", in.alt_m,
+                   in.mach, in.disa_k, in.pla_deg, st.message);
+        }
+    }
+#undef RND
+    printf("# random points: %d of %d converged\n", ok, n);
+    assert_true(ok >= 0.995 * n);
+}
+
 /* warm starts (carried control configuration) land on the cold-start answer */
 static void test_warm_cold_consistency(void **state)
 {
@@ -665,6 +699,7 @@ int main(void)
         cmocka_unit_test(test_design_point),
         cmocka_unit_test(test_calibration),
         cmocka_unit_test(test_envelope),
+        cmocka_unit_test(test_random_points),
         cmocka_unit_test(test_warm_cold_consistency),
         cmocka_unit_test(test_broyden_scheme),
         cmocka_unit_test(test_fixed_speed_scheme),
