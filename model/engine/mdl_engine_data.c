@@ -485,6 +485,37 @@ int mdl_engine_data_load(const char *path, mdl_engine_data_t *d, char *err, size
                  path);
         return -1;
     }
+    /* optional: where the design point sits on each map (engine designer's choice) */
+    if (open_cfg(&cfg, path, err, err_len) != 0) {
+        return -1;
+    }
+    c.failed = 0;
+    config_setting_t *m2 = config_lookup(&cfg, "engine.maps");
+    static const char *const keys[4] = {"fan_design", "hpc_design", "hpt_design", "lpt_design"};
+    mdl_map_t *maps[4] = {&d->map_fan, &d->map_hpc, &d->map_hpt, &d->map_lpt};
+    for (int k = 0; k < 4 && m2 && !c.failed; ++k) {
+        config_setting_t *a = config_setting_get_member(m2, keys[k]);
+        if (!a) {
+            continue;
+        }
+        char kp[64];
+        double v[2];
+        snprintf(kp, sizeof kp, "engine.maps.%s", keys[k]);
+        if (arr(&c, a, kp, v, 2, 2) == 2) {
+            mdl_map_t *m = maps[k];
+            if (v[0] < m->speed[0] || v[0] > m->speed[m->n_speed - 1] || v[1] < m->beta[0] ||
+                v[1] > m->beta[m->n_beta - 1]) {
+                fail(&c, a, kp, "[speed, beta] outside the map");
+            } else {
+                m->des_speed = v[0];
+                m->des_beta = v[1];
+            }
+        }
+    }
+    config_destroy(&cfg);
+    if (c.failed) {
+        return -1;
+    }
     dir_join(path, f_sch, p, sizeof p);
     return mdl_sched_load(p, &d->sched, err, err_len);
 }

@@ -614,6 +614,9 @@ static void test_bad_files(void **state)
     expect_error(t, "syntax error");
     replace(a, "dest = \"hpt_out\"", "dest = \"somewhere\"", t, sizeof t);
     expect_error(t, "dest': must be hpt_in");
+    replace(a, "  };\n  schedules", "    hpc_design = [ 5.0, 2.0 ];\n  };\n  schedules", t,
+            sizeof t);
+    expect_error(t, "engine.maps.hpc_design': [speed, beta] outside the map");
     replace(a, "fan_axi5.cfg", "no_such_map.cfg", t, sizeof t);
     char err[512];
     static mdl_engine_data_t d;
