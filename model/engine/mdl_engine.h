@@ -288,6 +288,8 @@ int mdl_engine_jac_pattern(const mdl_engine_t *e, int *n, int *nnz, const int **
 const char *mdl_engine_unknown_name(int i);
 const char *mdl_engine_residual_name(int i);
 int mdl_engine_n_unknowns(void);
+/* KLU numeric factorisations (klu_factor, allocating) and refactorisations so far */
+void mdl_engine_klu_counts(const mdl_engine_t *e, int *factors, int *refactors);
 
 double mdl_tab1(const mdl_tab1_t *t, double x);
 /* guess-table cells that converged at init */

@@ -983,3 +983,9 @@ int mdl_solver_newton(mdl_engine_t *e, double *x, int max_iter, double tol, mdl_
     }
     return st->converged ? 0 : -1;
 }
+
+void mdl_engine_klu_counts(const mdl_engine_t *e, int *factors, int *refactors)
+{
+    *factors = e->solver ? e->solver->factor_count : 0;
+    *refactors = e->solver ? e->solver->refactor_count : 0;
+}

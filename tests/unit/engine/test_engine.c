@@ -370,7 +370,10 @@ static void test_envelope(void **state)
             }
         }
     }
-    printf("# envelope: %d of %d points converged (%.2f %%)\n", ok, n, 100.0 * ok / n);
+    int nf, nr;
+    mdl_engine_klu_counts(&g_eng, &nf, &nr);
+    printf("# envelope: %d of %d points converged (%.2f %%); KLU factors %d, refactors %d so far\n",
+           ok, n, 100.0 * ok / n, nf, nr);
     assert_true(ok >= 0.995 * n);
 }
 
