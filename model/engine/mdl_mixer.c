@@ -1,0 +1,105 @@
+/* Mixer: the core and bypass streams meet at equal static pressure (the
+ * matching condition), then mix in a constant-area duct: mass, energy and
+ * momentum (impulse W V + Ps A) are conserved; an extra total-pressure loss
+ * covers wall friction and incomplete mixing.  Static states use gamma
+ * evaluated at the stream's total temperature. */
+#include <math.h>
+
+#include "mdl_engine_comp.h"
+#include "mdl_gas.h"
+
+/* flow function q(M) = M (1 + (g-1)/2 M^2)^(-(g+1)/(2(g-1))) */
+static double qfun(double g, double m)
+{
+    return m * pow(1.0 + 0.5 * (g - 1.0) * m * m, -(g + 1.0) / (2.0 * (g - 1.0)));
+}
+
+static double mach_from_q(double g, double q)
+{
+    double qmax = qfun(g, 1.0);
+    if (q >= qmax) {
+        return 1.0;
+    }
+    const double k = 0.5 * (g - 1.0), ex = (g + 1.0) / (2.0 * (g - 1.0));
+    double m = q < 0.3 ? q : 0.5;
+    for (int i = 0; i < 40; ++i) {
+        double b = 1.0 + k * m * m;
+        double pw = pow(b, -ex - 1.0);
+        double f = m * pw * b - q;
+        double df = pw * (b - 2.0 * ex * k * m * m); /* dq/dM, analytic */
+        double step = f / df;
+        m -= step;
+        if (m > 0.999999) {
+            m = 0.999999;
+        }
+        if (m < 1e-9) {
+            m = 1e-9;
+        }
+        if (fabs(step) < 1e-14) {
+            break;
+        }
+    }
+    return m;
+}
+
+double mdl_static_pressure(const mdl_station_t *s, double a_m2, double *mach)
+{
+    double g = mdl_gas_gamma(s->tt_k, s->far), r = mdl_gas_r(s->far);
+    double q = s->w_kgps * sqrt(r * s->tt_k / g) / (a_m2 * s->pt_pa);
+    double qmax = qfun(g, 1.0);
+    double m = mach_from_q(g, q);
+    double ps = s->pt_pa * pow(1.0 + 0.5 * (g - 1.0) * m * m, -g / (g - 1.0));
+    if (q > qmax) {
+        ps *= qmax / q; /* continuation beyond choking keeps the residual monotonic */
+    }
+    if (mach) {
+        *mach = m;
+    }
+    return ps;
+}
+
+void mdl_mixer_kernel(const mdl_station_t *core, const mdl_station_t *byp, double a_core_m2,
+                      double a_byp_m2, double dp_rel, mdl_station_t *out, double *ps_core_pa,
+                      double *ps_byp_pa)
+{
+    double mc, mb;
+    double psc = mdl_static_pressure(core, a_core_m2, &mc);
+    double psb = mdl_static_pressure(byp, a_byp_m2, &mb);
+    double gc = mdl_gas_gamma(core->tt_k, core->far), gb = mdl_gas_gamma(byp->tt_k, byp->far);
+    double imp = psc * a_core_m2 * (1.0 + gc * mc * mc) + psb * a_byp_m2 * (1.0 + gb * mb * mb);
+    mdl_station_t m;
+    mdl_mix_streams(core, byp, &m);
+    double a = a_core_m2 + a_byp_m2;
+    double g = mdl_gas_gamma(m.tt_k, m.far), r = mdl_gas_r(m.far);
+    /* G(M) = W sqrt(R Tt) / I = M sqrt(g (1 + (g-1)/2 M^2)) / (1 + g M^2) */
+    double target = m.w_kgps * sqrt(r * m.tt_k) / imp;
+    /* G is increasing on [0, 1]: safeguarded Newton (bisection fallback) */
+    double lo = 0.0, hi = 1.0, mm = 0.4;
+    for (int i = 0; i < 40; ++i) {
+        double q = 1.0 + 0.5 * (g - 1.0) * mm * mm, den = 1.0 + g * mm * mm;
+        double gv = mm * sqrt(g * q) / den;
+        double f = gv - target;
+        if (f < 0.0) {
+            lo = mm;
+        } else {
+            hi = mm;
+        }
+        /* dG/dM */
+        double dg = sqrt(g * q) / den + mm * sqrt(g) * 0.5 / sqrt(q) * (g - 1.0) * mm / den -
+                    mm * sqrt(g * q) * 2.0 * g * mm / (den * den);
+        double next = dg > 0.0 ? mm - f / dg : 0.5 * (lo + hi);
+        if (!(next > lo && next < hi)) {
+            next = 0.5 * (lo + hi);
+        }
+        if (fabs(next - mm) < 1e-13) {
+            mm = next;
+            break;
+        }
+        mm = next;
+    }
+    double ps = imp / (a * (1.0 + g * mm * mm));
+    m.pt_pa = ps * pow(1.0 + 0.5 * (g - 1.0) * mm * mm, g / (g - 1.0)) * (1.0 - dp_rel);
+    *out = m;
+    *ps_core_pa = psc;
+    *ps_byp_pa = psb;
+}
