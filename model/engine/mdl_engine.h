@@ -287,6 +287,8 @@ void mdl_atmos_isa(double alt_m, double disa_k, double *t_k, double *p_pa);
 int mdl_engine_jac_pattern(const mdl_engine_t *e, int *n, int *nnz, const int **ap, const int **ai);
 const char *mdl_engine_unknown_name(int i);
 const char *mdl_engine_residual_name(int i);
+/* residual held by a row of the KLU matrix (rows are permuted: see docs/engine.md) */
+const char *mdl_engine_matrix_row_name(const mdl_engine_t *e, int row);
 int mdl_engine_n_unknowns(void);
 /* KLU numeric factorisations (klu_factor, allocating) and refactorisations so far */
 void mdl_engine_klu_counts(const mdl_engine_t *e, int *factors, int *refactors);

@@ -80,6 +80,7 @@ struct mdl_solver {
     double xs[NX], lo[NX], hi[NX], maxstep[NX];
     double r[NX], rt[NX], dx[NX], xt[NX];
     double jdx[NX], rown[NX];
+    int perm[NX], iperm[NX]; /* residual row -> matrix row (and back) */
     int refactor_count, factor_count;
     char rname[NX][24];
 };
@@ -593,6 +594,34 @@ const char *mdl_engine_residual_name(int i)
     return (i >= 0 && i < NX) ? names.rname[i] : "?";
 }
 
+/* Matrix row order: each torn-station and power residual sits on the row of
+ * its own unknown (entry exactly -1, a pivot that never vanishes); the other
+ * residuals on the scalar they chiefly determine. */
+static void build_perm(struct mdl_solver *s)
+{
+    static const struct {
+        int row, col;
+    } sc[] = {{R_FAN_FLOW, X_W2}, {R_LP_SHAFT, X_N1}, {R_MIX_PS, X_BPR},   {R_NOZ_FLOW, X_RF},
+              {R_HP_SHAFT, X_N2}, {R_HPC_FLOW, X_RH}, {R_CTL_WF, X_WF},    {R_HPT_FLOW, X_BH},
+              {R_LPT_FLOW, X_BL}, {R_CTL_A8, X_A8},   {R_FAN_PW, X_PWFAN}, {R_HPC_PW, X_PWHPC}};
+    static const struct {
+        int row, tear;
+    } st[] = {{R_ST21, T_21}, {R_ST13, T_13}, {R_ST16, T_16}, {R_ST3, T_3},
+              {R_C1, T_C1},   {R_C2, T_C2},   {R_C3, T_C3},   {R_ST4, T_4},
+              {R_ST45, T_45}, {R_ST5, T_5},   {R_ST6, T_6},   {R_ST7, T_7}};
+    for (size_t i = 0; i < sizeof sc / sizeof sc[0]; ++i) {
+        s->perm[sc[i].row] = sc[i].col;
+    }
+    for (size_t i = 0; i < sizeof st / sizeof st[0]; ++i) {
+        for (int k = 0; k < 4; ++k) {
+            s->perm[st[i].row + k] = XST(st[i].tear, k);
+        }
+    }
+    for (int i = 0; i < NX; ++i) {
+        s->iperm[s->perm[i]] = i;
+    }
+}
+
 static void build_pattern(struct mdl_solver *s)
 {
     /* column j: rows of every block having j as an input (rows unique per block) */
@@ -606,7 +635,7 @@ static void build_pattern(struct mdl_solver *s)
                 if (bk->in[m] == j) {
                     for (int k = 0; k < bk->n_rows; ++k) {
                         if (bk->own_row[m] < 0 || bk->own_row[m] == bk->rows[k]) {
-                            mark[bk->rows[k]] = true;
+                            mark[s->perm[bk->rows[k]]] = true;
                         }
                     }
                 }
@@ -631,7 +660,7 @@ static void build_pattern(struct mdl_solver *s)
                     continue;
                 }
                 for (int q = s->ap[j]; q < s->ap[j + 1]; ++q) {
-                    if (s->ai[q] == bk->rows[k]) {
+                    if (s->ai[q] == s->perm[bk->rows[k]]) {
                         p = q;
                     }
                 }
@@ -703,6 +732,7 @@ int mdl_solver_create(mdl_engine_t *e, char *err, size_t err_len)
     }
     layout(s);
     name_rows(s);
+    build_perm(s);
     build_pattern(s);
     set_bounds(e, s);
     klu_defaults(&s->common);
@@ -810,7 +840,7 @@ static int factor(mdl_engine_t *e)
     if (ok) {
         klu_rcond(s->sym, s->num, &s->common);
     }
-    if (!ok || s->common.rcond < 1e-13) {
+    if (!ok || s->common.rcond < 1e-16) {
         /* pivots of the first factorisation no longer fit: factor afresh
          * (allocates; counted, rare, see docs/engine.md) */
         klu_free_numeric(&s->num, &s->common);
@@ -844,9 +874,9 @@ static void schubert_update(mdl_engine_t *e, const double *x0, const double *x1,
             continue;
         }
         for (int q = s->ap[j]; q < s->ap[j + 1]; ++q) {
-            int i = s->ai[q];
+            int i = s->ai[q], ri = s->iperm[i];
             if (s->rown[i] > 1e-300) {
-                s->ax[q] += (r1[i] - r0[i] - s->jdx[i]) * du[j] / s->rown[i];
+                s->ax[q] += (r1[ri] - r0[ri] - s->jdx[i]) * du[j] / s->rown[i];
             }
         }
     }
@@ -918,7 +948,7 @@ int mdl_solver_newton(mdl_engine_t *e, double *x, int max_iter, double tol, mdl_
             }
         }
         for (int i = 0; i < NX; ++i) {
-            s->dx[i] = -s->r[i];
+            s->dx[s->perm[i]] = -s->r[i];
         }
         klu_solve(s->sym, s->num, NX, 1, s->dx, &s->common);
         /* step limit and bounds */
@@ -988,4 +1018,12 @@ void mdl_engine_klu_counts(const mdl_engine_t *e, int *factors, int *refactors)
 {
     *factors = e->solver ? e->solver->factor_count : 0;
     *refactors = e->solver ? e->solver->refactor_count : 0;
+}
+
+const char *mdl_engine_matrix_row_name(const mdl_engine_t *e, int row)
+{
+    if (!e->solver || row < 0 || row >= NX) {
+        return "?";
+    }
+    return e->solver->rname[e->solver->iperm[row]];
 }

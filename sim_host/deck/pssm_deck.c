@@ -411,7 +411,7 @@ int main(int argc, char **argv)
         }
         printf("Jacobian %d x %d, %d non-zeros; rows = residuals, columns = unknowns\n", n, n, nnz);
         for (int i = 0; i < n; ++i) {
-            printf("%-12s %s\n", mdl_engine_residual_name(i), grid[i]);
+            printf("%-12s %s\n", mdl_engine_matrix_row_name(&eng, i), grid[i]);
         }
         printf("columns:");
         for (int j = 0; j < n; ++j) {
