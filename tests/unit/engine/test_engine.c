@@ -384,7 +384,8 @@ static void test_random_points(void **state)
     (void)state;
     uint32_t seed = 12345u;
 #define RND() ((seed = seed * 1664525u + 1013904223u), (double)(seed >> 8) / 16777216.0)
-    int n = 800, ok = 0;
+    int n = 800, ok = 0, f0, f1, r0, r1;
+    mdl_engine_klu_counts(&g_eng, &f0, &r0);
     for (int k = 0; k < n; ++k) {
         mdl_engine_in_t in = {0};
         in.alt_m = 15000.0 * RND();
@@ -407,7 +408,10 @@ static void test_random_points(void **state)
         }
     }
 #undef RND
-    printf("# random points: %d of %d converged\n", ok, n);
+    mdl_engine_klu_counts(&g_eng, &f1, &r1);
+    printf("# random points: %d of %d converged; KLU refactors %d, new factorisations %d\n", ok, n,
+           r1 - r0, f1 - f0);
+    assert_int_equal(f1, f0); /* the pivot order from init held: no allocation */
     assert_true(ok >= 0.995 * n);
 }
 
