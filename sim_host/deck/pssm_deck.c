@@ -150,6 +150,12 @@ static void print_json(const mdl_engine_t *e, const mdl_engine_in_t *in, const m
     J("t3_k", o->t3_k);
     J("p3_pa", o->p3_pa);
     J("pw_offtake_w", o->pw_offtake_w);
+    J("pw_fan_w", o->pw_fan_w);
+    J("pw_hpc_w", o->pw_hpc_w);
+    J("pw_hpt_w", o->pw_hpt_w);
+    J("pw_lpt_w", o->pw_lpt_w);
+    J("pw_hp_net_w", o->pw_hp_net_w);
+    J("pw_lp_net_w", o->pw_lp_net_w);
     J("eta_burner", o->eta_burner);
     J("eta_reheat", o->eta_rh);
     printf("\"nozzle_npr\":%.9g}\n", o->nozzle_npr);
