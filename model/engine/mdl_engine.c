@@ -726,9 +726,49 @@ static int solve_steady_once(mdl_engine_t *e, const mdl_engine_in_t *in, bool wa
     return rc;
 }
 
+/* operating inputs outside the model's domain are refused, naming the input */
+static int check_inputs(const mdl_engine_t *e, const mdl_engine_in_t *in, mdl_solve_status_t *st)
+{
+    const double a8d = e->size.a8_des_m2;
+    const struct {
+        const char *name;
+        double v, lo, hi;
+        bool used;
+    } c[] = {
+        {"alt_m", in->alt_m, -1000.0, 25000.0, true},
+        {"mach", in->mach, 0.0, 3.0, true},
+        {"disa_k", in->disa_k, -80.0, 80.0, true},
+        {"pw_offtake_w", in->pw_offtake_w, 0.0, 5.0 * e->size.pw_hpc_des_w, true},
+        {"pla_deg", in->pla_deg, 0.0, 130.0, in->mode == MDL_MODE_PLA},
+        {"wf_kgps", in->wf_kgps, 0.0, 5.0 * e->size.wf_des_kgps, in->mode == MDL_MODE_HANDLES},
+        {"wfr_kgps", in->wfr_kgps, 0.0, 5.0 * e->size.wfr_max_des_kgps,
+         in->mode == MDL_MODE_HANDLES},
+        {"vigv_deg", in->vigv_deg, -30.0, 60.0, in->mode == MDL_MODE_HANDLES},
+        {"a8_m2", in->a8_m2, 0.1 * a8d, 4.0 * a8d, in->mode == MDL_MODE_HANDLES},
+    };
+    memset(st, 0, sizeof *st);
+    if (in->mode != MDL_MODE_PLA && in->mode != MDL_MODE_HANDLES) {
+        snprintf(st->message, sizeof st->message, "input mode %d unknown", (int)in->mode);
+        return -2;
+    }
+    for (size_t i = 0; i < sizeof c / sizeof c[0]; ++i) {
+        if (c[i].used && !(c[i].v >= c[i].lo && c[i].v <= c[i].hi)) {
+            snprintf(st->message, sizeof st->message, "input %s = %g outside [%g, %g]", c[i].name,
+                     c[i].v, c[i].lo, c[i].hi);
+            snprintf(st->worst_name, sizeof st->worst_name, "input.%s", c[i].name);
+            return -2;
+        }
+    }
+    return 0;
+}
+
 int mdl_engine_solve_steady(mdl_engine_t *e, const mdl_engine_in_t *in, bool warm,
                             mdl_engine_out_t *out, mdl_solve_status_t *st)
 {
+    if (check_inputs(e, in, st) != 0) {
+        memset(out, 0, sizeof *out);
+        return -2;
+    }
     bool from_last = warm && e->have_last;
     int rc = solve_steady_once(e, in, warm, out, st);
     if (rc != 0 && from_last && e->use_guess_table) {

@@ -266,7 +266,9 @@ int mdl_engine_init(mdl_engine_t *e, const mdl_engine_data_t *d, char *err, size
 void mdl_engine_free(mdl_engine_t *e);
 
 /* Steady-state point.  warm: start from the last converged point, else from
- * the guess table.  Returns 0 when converged. */
+ * the guess table.  Returns 0 when converged, -1 when not (st names the
+ * largest residual), -2 for an input outside the model's domain (st names it;
+ * out is zeroed). */
 int mdl_engine_solve_steady(mdl_engine_t *e, const mdl_engine_in_t *in, bool warm,
                             mdl_engine_out_t *out, mdl_solve_status_t *st);
 

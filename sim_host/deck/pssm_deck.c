@@ -398,8 +398,14 @@ int main(int argc, char **argv)
                 in.vigv_deg = isnan(vigv) ? data.vigv_des_deg : vigv;
                 in.a8_m2 = isnan(a8) ? eng.size.a8_des_m2 : a8;
             }
-            rc = mdl_engine_solve_steady(&eng, &in, false, &o, &st) == 0 ? 0 : 1;
-            json ? print_json(&eng, &in, &o, &st) : print_table(&eng, &in, &o, &st);
+            int r = mdl_engine_solve_steady(&eng, &in, false, &o, &st);
+            if (r == -2) {
+                fprintf(stderr, "pssm_deck: %s\n", st.message);
+                rc = 2;
+            } else {
+                rc = r == 0 ? 0 : 1;
+                json ? print_json(&eng, &in, &o, &st) : print_table(&eng, &in, &o, &st);
+            }
         }
     } else if (strcmp(cmd, "pattern") == 0) {
         int n, nnz;

@@ -676,6 +676,33 @@ static void test_nonconvergence_report(void **state)
     assert_int_equal(mdl_engine_solve_steady(&g_eng, &in, false, &o, &st), 0);
 }
 
+/* operating inputs outside the domain are refused with the input's name */
+static void test_bad_inputs(void **state)
+{
+    (void)state;
+    mdl_engine_in_t in;
+    mdl_engine_out_t o;
+    mdl_solve_status_t st;
+    mdl_engine_design_inputs(&g_eng, &in);
+    in.mach = 5.0;
+    assert_int_equal(mdl_engine_solve_steady(&g_eng, &in, false, &o, &st), -2);
+    assert_non_null(strstr(st.message, "input mach = 5 outside"));
+    mdl_engine_design_inputs(&g_eng, &in);
+    in.a8_m2 = -1.0;
+    assert_int_equal(mdl_engine_solve_steady(&g_eng, &in, false, &o, &st), -2);
+    assert_non_null(strstr(st.message, "a8_m2"));
+    mdl_engine_design_inputs(&g_eng, &in);
+    in.wf_kgps = NAN;
+    assert_int_equal(mdl_engine_solve_steady(&g_eng, &in, false, &o, &st), -2);
+    assert_non_null(strstr(st.message, "wf_kgps"));
+    in.mode = MDL_MODE_PLA;
+    in.pla_deg = 500.0;
+    assert_int_equal(mdl_engine_solve_steady(&g_eng, &in, false, &o, &st), -2);
+    assert_non_null(strstr(st.message, "pla_deg"));
+    mdl_engine_design_inputs(&g_eng, &in);
+    assert_int_equal(mdl_engine_solve_steady(&g_eng, &in, false, &o, &st), 0);
+}
+
 /* no allocation per point after init */
 static void test_no_alloc_after_init(void **state)
 {
@@ -718,6 +745,7 @@ int main(void)
         cmocka_unit_test(test_bad_files),
         cmocka_unit_test(test_jacobian_pattern),
         cmocka_unit_test(test_nonconvergence_report),
+        cmocka_unit_test(test_bad_inputs),
         cmocka_unit_test(test_no_alloc_after_init),
     };
     return cmocka_run_group_tests(tests, setup_engine, teardown_engine);
