@@ -266,7 +266,9 @@ int mdl_engine_init(mdl_engine_t *e, const mdl_engine_data_t *d, char *err, size
 void mdl_engine_free(mdl_engine_t *e);
 
 /* Steady-state point.  warm: start from the last converged point, else from
- * the guess table.  Returns 0 when converged. */
+ * the guess table.  Returns 0 when converged, -1 when not (st names the
+ * largest residual), -2 for an input outside the model's domain (st names it;
+ * out is zeroed). */
 int mdl_engine_solve_steady(mdl_engine_t *e, const mdl_engine_in_t *in, bool warm,
                             mdl_engine_out_t *out, mdl_solve_status_t *st);
 
@@ -287,6 +289,8 @@ void mdl_atmos_isa(double alt_m, double disa_k, double *t_k, double *p_pa);
 int mdl_engine_jac_pattern(const mdl_engine_t *e, int *n, int *nnz, const int **ap, const int **ai);
 const char *mdl_engine_unknown_name(int i);
 const char *mdl_engine_residual_name(int i);
+/* residual held by a row of the KLU matrix (rows are permuted: see docs/engine.md) */
+const char *mdl_engine_matrix_row_name(const mdl_engine_t *e, int row);
 int mdl_engine_n_unknowns(void);
 /* KLU numeric factorisations (klu_factor, allocating) and refactorisations so far */
 void mdl_engine_klu_counts(const mdl_engine_t *e, int *factors, int *refactors);

@@ -150,6 +150,12 @@ static void print_json(const mdl_engine_t *e, const mdl_engine_in_t *in, const m
     J("t3_k", o->t3_k);
     J("p3_pa", o->p3_pa);
     J("pw_offtake_w", o->pw_offtake_w);
+    J("pw_fan_w", o->pw_fan_w);
+    J("pw_hpc_w", o->pw_hpc_w);
+    J("pw_hpt_w", o->pw_hpt_w);
+    J("pw_lpt_w", o->pw_lpt_w);
+    J("pw_hp_net_w", o->pw_hp_net_w);
+    J("pw_lp_net_w", o->pw_lp_net_w);
     J("eta_burner", o->eta_burner);
     J("eta_reheat", o->eta_rh);
     printf("\"nozzle_npr\":%.9g}\n", o->nozzle_npr);
@@ -392,8 +398,14 @@ int main(int argc, char **argv)
                 in.vigv_deg = isnan(vigv) ? data.vigv_des_deg : vigv;
                 in.a8_m2 = isnan(a8) ? eng.size.a8_des_m2 : a8;
             }
-            rc = mdl_engine_solve_steady(&eng, &in, false, &o, &st) == 0 ? 0 : 1;
-            json ? print_json(&eng, &in, &o, &st) : print_table(&eng, &in, &o, &st);
+            int r = mdl_engine_solve_steady(&eng, &in, false, &o, &st);
+            if (r == -2) {
+                fprintf(stderr, "pssm_deck: %s\n", st.message);
+                rc = 2;
+            } else {
+                rc = r == 0 ? 0 : 1;
+                json ? print_json(&eng, &in, &o, &st) : print_table(&eng, &in, &o, &st);
+            }
         }
     } else if (strcmp(cmd, "pattern") == 0) {
         int n, nnz;
@@ -411,7 +423,7 @@ int main(int argc, char **argv)
         }
         printf("Jacobian %d x %d, %d non-zeros; rows = residuals, columns = unknowns\n", n, n, nnz);
         for (int i = 0; i < n; ++i) {
-            printf("%-12s %s\n", mdl_engine_residual_name(i), grid[i]);
+            printf("%-12s %s\n", mdl_engine_matrix_row_name(&eng, i), grid[i]);
         }
         printf("columns:");
         for (int j = 0; j < n; ++j) {
