@@ -48,8 +48,8 @@ static void send_protected(decu_app_t *app, uint32_t id, uint8_t *buf, int len)
 {
     const int row = table_row(id);
     if ((row >= 0) && (len > 0) && (pssm_can_engine_io_decu_msgs[row].e2e != 0u)) {
-        if (pssm_e2e_protect(&app->e2e_tx[row], pssm_can_engine_io_decu_msgs[row].e2e_data_id,
-                             buf, (size_t)len) != 0) {
+        if (pssm_e2e_protect(&app->e2e_tx[row], pssm_can_engine_io_decu_msgs[row].e2e_data_id, buf,
+                             (size_t)len) != 0) {
             app->cnt.tx_failed++;
             return;
         }
@@ -183,9 +183,8 @@ static void dispatch(decu_app_t *app, const hal_can_frame_t *f)
         return;
     }
     int row = -1;
-    const pssm_e2e_status_t st =
-        pssm_e2e_rx_frame(&app->e2e_rx, f->id, (f->flags & HAL_CAN_FLAG_EXT) != 0u, f->data,
-                          f->dlc, &row);
+    const pssm_e2e_status_t st = pssm_e2e_rx_frame(
+        &app->e2e_rx, f->id, (f->flags & HAL_CAN_FLAG_EXT) != 0u, f->data, f->dlc, &row);
     if ((st != PSSM_E2E_OK) && (st != PSSM_E2E_INITIAL)) {
         app->cnt.rx_rejected++;
         return;
@@ -409,7 +408,7 @@ int decu_app_lockstep_frame(decu_app_t *app, uint64_t timeout_ns)
         const hal_status_t st = hal_can_wait(app->eng_bus, timeout_ns);
         if (st == HAL_E_TIMEOUT) {
             app->cnt.sync_timeouts++;
-            hal_wdg_kick(); /* the box is alive; the rig is the one that is late */
+            hal_wdg_kick();    /* the box is alive; the rig is the one that is late */
             send_version(app); /* announce the box while no rig drives it */
             return 0;
         }
@@ -497,8 +496,7 @@ int decu_app_run(decu_app_t *app)
 static void report_timing(const char *name, const decu_timing_t *t)
 {
     decu_log(DECU_LOG_INFO, "  %-8s runs %llu  exec us min %.1f mean %.1f max %.1f", name,
-             (unsigned long long)t->n,
-             (t->n == 0u) ? 0.0 : (double)t->min_ns / 1000.0,
+             (unsigned long long)t->n, (t->n == 0u) ? 0.0 : (double)t->min_ns / 1000.0,
              (double)decu_timing_mean_ns(t) / 1000.0, (double)t->max_ns / 1000.0);
 }
 

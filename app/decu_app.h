@@ -53,7 +53,7 @@ typedef struct {
     uint64_t rx_error_frames; /* CAN error frames */
     uint64_t tx_frames;
     uint64_t tx_failed;
-    uint64_t resets;          /* SIM_SYNC reset commands applied */
+    uint64_t resets; /* SIM_SYNC reset commands applied */
 } decu_app_counters_t;
 
 typedef struct {

@@ -19,9 +19,9 @@ typedef struct {
     uint8_t engine_id;                 /* 1 or 2: which engine this box controls */
     decu_clock_mode_t clock_mode;
     decu_log_level_t log_level;
-    uint64_t max_frames;         /* stop after this many minor frames; 0 = run until signalled */
-    uint32_t sync_timeout_ms;    /* lockstep: report a missing SYNC after this long */
-    uint32_t watchdog_ms;        /* software watchdog timeout; 0 = off */
+    uint64_t max_frames;          /* stop after this many minor frames; 0 = run until signalled */
+    uint32_t sync_timeout_ms;     /* lockstep: report a missing SYNC after this long */
+    uint32_t watchdog_ms;         /* software watchdog timeout; 0 = off */
     uint32_t stats_period_frames; /* period of the exit-style report on stderr; 0 = only at exit */
 } decu_config_t;
 

@@ -7,8 +7,7 @@
 
 /* Upper bounds of the release-lateness buckets; the last is open-ended. */
 const uint64_t decu_exec_jitter_bounds_ns[DECU_JITTER_BUCKETS] = {
-    10000u,   20000u,   50000u,    100000u,   200000u,
-    500000u,  1000000u, 2000000u,  5000000u,  UINT64_MAX,
+    10000u, 20000u, 50000u, 100000u, 200000u, 500000u, 1000000u, 2000000u, 5000000u, UINT64_MAX,
 };
 
 static void timing_reset(decu_timing_t *t)

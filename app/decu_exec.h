@@ -37,11 +37,11 @@ typedef struct {
 
 typedef enum {
     DECU_EXEC_OK = 0,
-    DECU_EXEC_E_EMPTY = -1,     /* no tasks */
-    DECU_EXEC_E_TOO_MANY = -2,  /* more than DECU_MAX_TASKS */
-    DECU_EXEC_E_RATE = -3,      /* rate_div 0 or not a divisor of 140 */
-    DECU_EXEC_E_PHASE = -4,     /* phase >= rate_div */
-    DECU_EXEC_E_NULL = -5       /* NULL task function or name */
+    DECU_EXEC_E_EMPTY = -1,    /* no tasks */
+    DECU_EXEC_E_TOO_MANY = -2, /* more than DECU_MAX_TASKS */
+    DECU_EXEC_E_RATE = -3,     /* rate_div 0 or not a divisor of 140 */
+    DECU_EXEC_E_PHASE = -4,    /* phase >= rate_div */
+    DECU_EXEC_E_NULL = -5      /* NULL task function or name */
 } decu_exec_status_t;
 
 typedef struct {

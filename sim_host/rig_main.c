@@ -41,17 +41,17 @@ typedef struct {
     double n2_sent_rpm[2]; /* N2 sent in the last even and odd frame */
     /* results */
     uint64_t acks;
-    uint64_t lost;            /* no ACK within the timeout */
-    uint64_t late;            /* ACK for an older frame arriving after its timeout */
-    uint64_t wrong_frame;     /* ACK with an unexpected frame number */
-    uint64_t tm_frames;       /* DECU_TM_CURRENTS received */
-    uint64_t tm_mismatch;     /* current differs from the specified law */
-    uint64_t rx_rejected;     /* E2E-rejected frames from the DECU */
-    uint64_t version_frames;  /* DECU_VERSION received */
-    uint32_t dbc_hash_seen;   /* from DECU_VERSION */
-    uint64_t last_rx_ns;      /* monotonic time of the last frame from the DECU */
-    uint64_t silence_max_ns;  /* longest silence seen (watchdog supervisor) */
-    uint64_t exec_us_max;     /* from SYNC_ACK */
+    uint64_t lost;           /* no ACK within the timeout */
+    uint64_t late;           /* ACK for an older frame arriving after its timeout */
+    uint64_t wrong_frame;    /* ACK with an unexpected frame number */
+    uint64_t tm_frames;      /* DECU_TM_CURRENTS received */
+    uint64_t tm_mismatch;    /* current differs from the specified law */
+    uint64_t rx_rejected;    /* E2E-rejected frames from the DECU */
+    uint64_t version_frames; /* DECU_VERSION received */
+    uint32_t dbc_hash_seen;  /* from DECU_VERSION */
+    uint64_t last_rx_ns;     /* monotonic time of the last frame from the DECU */
+    uint64_t silence_max_ns; /* longest silence seen (watchdog supervisor) */
+    uint64_t exec_us_max;    /* from SYNC_ACK */
     double rtt_sum_us;
     double rtt_max_us;
     double last_mfmu_ma; /* last DECU_TM_CURRENTS value */
@@ -324,7 +324,8 @@ static int wait_for_decus(rig_t *rig, uint64_t timeout_ms)
             }
             const uint64_t now = hal_time_mono_ns();
             if ((now >= deadline) || (rig->stop != 0)) {
-                fprintf(stderr, "rig: engine %d: no DECU_VERSION from the box on '%s' within %llu ms\n",
+                fprintf(stderr,
+                        "rig: engine %d: no DECU_VERSION from the box on '%s' within %llu ms\n",
                         i + 1, e->bus.ifname, (unsigned long long)timeout_ms);
                 return -1;
             }
@@ -344,11 +345,16 @@ static int wait_for_decus(rig_t *rig, uint64_t timeout_ms)
 int main(int argc, char **argv)
 {
     static const struct option opts[] = {
-        {"engine-bus", required_argument, NULL, 'e'}, {"frames", required_argument, NULL, 'f'},
-        {"log", required_argument, NULL, 'L'},        {"out", required_argument, NULL, 'o'},
-        {"ack-timeout", required_argument, NULL, 'T'}, {"watchdog", required_argument, NULL, 'W'},
-        {"wait-decu", required_argument, NULL, 's'},  {"no-check", no_argument, NULL, 'N'},
-        {"help", no_argument, NULL, 'h'},             {NULL, 0, NULL, 0},
+        {"engine-bus", required_argument, NULL, 'e'},
+        {"frames", required_argument, NULL, 'f'},
+        {"log", required_argument, NULL, 'L'},
+        {"out", required_argument, NULL, 'o'},
+        {"ack-timeout", required_argument, NULL, 'T'},
+        {"watchdog", required_argument, NULL, 'W'},
+        {"wait-decu", required_argument, NULL, 's'},
+        {"no-check", no_argument, NULL, 'N'},
+        {"help", no_argument, NULL, 'h'},
+        {NULL, 0, NULL, 0},
     };
     rig_t *rig = &g_rig;
     const char *ifs[RIG_MAX_ENGINES] = {NULL, NULL};
@@ -458,7 +464,8 @@ int main(int argc, char **argv)
     }
     const double wall_s = (double)(hal_time_mono_ns() - t0) / 1e9;
     printf("rig: %llu minor frames (%.1f s simulated) in %.2f s wall, %.0f frames/s\n",
-           (unsigned long long)k, (double)k / 140.0, wall_s, (wall_s > 0.0) ? (double)k / wall_s : 0.0);
+           (unsigned long long)k, (double)k / 140.0, wall_s,
+           (wall_s > 0.0) ? (double)k / wall_s : 0.0);
     for (int i = 0; i < rig->n_eng; i++) {
         rig_engine_t *e = &rig->eng[i];
         printf("engine %d (%s): acks %llu lost %llu late %llu wrong %llu; tm frames %llu "
@@ -470,8 +477,8 @@ int main(int argc, char **argv)
                (unsigned long long)e->rx_rejected,
                (e->acks != 0u) ? e->rtt_sum_us / (double)e->acks : 0.0, e->rtt_max_us,
                (unsigned long long)e->exec_us_max, (double)e->silence_max_ns / 1e6);
-        if ((e->lost != 0u) || (e->wrong_frame != 0u) || (e->tm_mismatch != 0u) ||
-            (e->acks != k) || (e->rx_rejected != 0u)) {
+        if ((e->lost != 0u) || (e->wrong_frame != 0u) || (e->tm_mismatch != 0u) || (e->acks != k) ||
+            (e->rx_rejected != 0u)) {
             rc = (rc == 0) ? 1 : rc;
         }
         if (e->silence_max_ns > rig->watchdog_ns) {

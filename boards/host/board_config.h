@@ -7,9 +7,9 @@
 #define BOARD_NAME "host"
 
 /* HAL CAN: static table sizes. */
-#define BOARD_CAN_MAX_BUSES        4u   /* buses one process may open */
-#define BOARD_CAN_MAX_FILTERS      32u  /* acceptance filters per bus */
-#define BOARD_CAN_RX_QUEUE_LEN     256u /* frames per bus receive queue (power of 2) */
-#define BOARD_CAN_POLL_MAX_FRAMES  128u /* bound on frames drained per poll */
+#define BOARD_CAN_MAX_BUSES       4u   /* buses one process may open */
+#define BOARD_CAN_MAX_FILTERS     32u  /* acceptance filters per bus */
+#define BOARD_CAN_RX_QUEUE_LEN    256u /* frames per bus receive queue (power of 2) */
+#define BOARD_CAN_POLL_MAX_FRAMES 128u /* bound on frames drained per poll */
 
 #endif /* BOARD_CONFIG_H */

@@ -50,9 +50,8 @@ void test_rig_send_speeds(test_rig_t *r, float n2_rpm, bool corrupt_crc)
     s.n1a_rpm = pssm_can_eng_speeds_n1a_rpm_encode(0.62f * n2_rpm);
     s.n2a_rpm = pssm_can_eng_speeds_n2a_rpm_encode(n2_rpm);
     const int len = pssm_can_eng_speeds_pack(buf, &s, sizeof buf);
-    assert_int_equal(pssm_e2e_protect(&r->speeds_tx, PSSM_CAN_ENG_SPEEDS_E2E_DATA_ID, buf,
-                                      (size_t)len),
-                     0);
+    assert_int_equal(
+        pssm_e2e_protect(&r->speeds_tx, PSSM_CAN_ENG_SPEEDS_E2E_DATA_ID, buf, (size_t)len), 0);
     if (corrupt_crc) {
         buf[0] ^= 0x5Au;
     }

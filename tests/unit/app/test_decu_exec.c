@@ -113,10 +113,10 @@ static void test_jitter_histogram(void **state)
     (void)state;
     decu_exec_t ex;
     assert_int_equal(decu_exec_init(&ex, k_table, 1u), DECU_EXEC_OK);
-    decu_exec_note_release(&ex, 0u);       /* < 10 us */
-    decu_exec_note_release(&ex, 9999u);    /* < 10 us */
-    decu_exec_note_release(&ex, 10000u);   /* [10, 20) us */
-    decu_exec_note_release(&ex, 1500000u); /* [1, 2) ms */
+    decu_exec_note_release(&ex, 0u);        /* < 10 us */
+    decu_exec_note_release(&ex, 9999u);     /* < 10 us */
+    decu_exec_note_release(&ex, 10000u);    /* [10, 20) us */
+    decu_exec_note_release(&ex, 1500000u);  /* [1, 2) ms */
     decu_exec_note_release(&ex, 90000000u); /* >= 5 ms */
     assert_int_equal(ex.jitter_hist[0], 2);
     assert_int_equal(ex.jitter_hist[1], 1);
