@@ -427,7 +427,7 @@ ctl=$(mktemp -d "$tmp_root/pssm-vm-ctl.XXXXXX") || pssm_vm_die "mktemp failed"
 console=$ctl/console.log
 qargs=(
     -nodefaults -no-user-config -nographic -no-reboot
-    -machine "${PSSM_VM_MACHINE:-q35}" -cpu max -smp "$smp" -m "$mem_mib"
+    -machine "${PSSM_VM_MACHINE:-q35}" -cpu "${PSSM_VM_CPU:-max}" -smp "$smp" -m "$mem_mib"
     -kernel "${PSSM_VM_KERNEL:-$kernel}" -initrd "$initrd"
     -append "console=ttyS0 ${PSSM_VM_APPEND:-quiet} panic=-1 mitigations=off"
     -net none
