@@ -218,6 +218,7 @@ int main(int argc, char **argv)
     const pid_t child = fork();
     if (child < 0) {
         perror("vm_pingpong: fork");
+        free(rtt_us);
         return 1;
     }
     if (child == 0) {
