@@ -52,6 +52,12 @@ if "$here/have-native-vcan.sh"; then
     native_can=$("$run" --native-if-possible -- "$pp" can vcan0 "$n") || exit 1
 fi
 vm1=$("$run" --smp 1 -- bash -c "'$pp' can vcan0 $n && '$pp' unix $n") || exit 1
+# 4. one process per frame, as a shell test does: 200 cansend in the VM
+# against 200 spawns of /bin/true natively (cansend itself cannot run here).
+spawn_loop='t0=$(date +%s%N); for i in $(seq 200); do '
+vm_cansend_us=$("$run" -- bash -c "$spawn_loop"'cansend vcan0 123#0011; done; echo $((($(date +%s%N) - t0) / 200000))') || exit 1
+native_true_us=$(bash -c "$spawn_loop"'/bin/true; done; echo $((($(date +%s%N) - t0) / 200000))')
+vm_true_us=$("$run" -- bash -c "$spawn_loop"'/bin/true; done; echo $((($(date +%s%N) - t0) / 200000))') || exit 1
 vm2=$("$run" --smp 2 -- bash -c "'$pp' can vcan0 $n && '$pp' unix $n") || exit 1
 
 cat <<MD
@@ -77,4 +83,8 @@ $(row "VM 1 vCPU, CAN_RAW vcan0" "$(sed -n 1p <<<"$vm1")")
 $(row "VM 1 vCPU, AF_UNIX dgram" "$(sed -n 2p <<<"$vm1")")
 $(row "VM 2 vCPU, CAN_RAW vcan0" "$(sed -n 1p <<<"$vm2")")
 $(row "VM 2 vCPU, AF_UNIX dgram" "$(sed -n 2p <<<"$vm2")")
+
+One process per frame (a shell loop of 200), microseconds per iteration:
+\`cansend vcan0 123#0011\` in the VM ${vm_cansend_us}, \`/bin/true\` in the VM ${vm_true_us},
+\`/bin/true\` natively ${native_true_us}.
 MD

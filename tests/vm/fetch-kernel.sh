@@ -31,6 +31,9 @@ esac
 cache=$(pssm_vm_cache_dir)
 kdir=$cache/kernel
 mkdir -p "$kdir" || pssm_vm_die "cannot create cache folder $kdir"
+# One fetch at a time (parallel test runs share the cache).
+exec 9>"$kdir/.lock"
+flock 9 || pssm_vm_die "cannot lock $kdir/.lock"
 
 for tool in apt-cache apt-get dpkg depmod; do
     command -v "$tool" >/dev/null 2>&1 || [ -x "/usr/sbin/$tool" ] || [ -x "/sbin/$tool" ] ||
