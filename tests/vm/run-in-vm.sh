@@ -39,6 +39,7 @@ set -uo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 # shellcheck source=lib.sh
 . "$here/lib.sh"
+# shellcheck disable=SC2034 # read by pssm_vm_die in lib.sh
 PSSM_VM_DIE_STATUS=125
 export PATH="$PATH:/usr/sbin:/sbin"
 
