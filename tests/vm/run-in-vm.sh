@@ -26,9 +26,8 @@
 # The guest chroots into the host's root, shared read-only over 9p, so host
 # binaries run unchanged, in the caller's working directory, with the
 # caller's exported environment plus PSSM_VM=1 and PSSM_VM_OUT (the native
-# path sets PSSM_VM=0).  /tmp, /run and
-# /dev/shm are guest tmpfs (a working directory below /tmp stays visible, read
-# only; /tmp itself as working directory shows the empty guest tmpfs).  COMMAND's stdin is /dev/null; its stdout and stderr
+# path sets PSSM_VM=0).  /tmp shows the host's /tmp with a guest tmpfs layered
+# on top (overlayfs: writes stay in the guest); /run and /dev/shm are tmpfs.  COMMAND's stdin is /dev/null; its stdout and stderr
 # are streamed to ours (separately).  Exit status: COMMAND's; 124 on timeout;
 # 125 when the VM or the harness failed (the console tail is printed).
 #
@@ -257,7 +256,7 @@ PY
 fi
 
 # Modules, in load order (dependencies first, from modules.dep).
-modules_wanted="can can-raw can-bcm can-gw can-dev vcan virtio_pci 9pnet_virtio 9p"
+modules_wanted="can can-raw can-bcm can-gw can-dev vcan virtio_pci 9pnet_virtio 9p overlay"
 
 self_hash=$(cat "$0" "$here/lib.sh" | sha256sum | cut -c1-16)
 key=$(printf '%s\n' "$abi" "$kdir" "$modules_wanted" "$self_hash" | sha256sum | cut -c1-16)
@@ -335,16 +334,24 @@ mount -t devtmpfs devtmpfs $R/dev || die "devtmpfs"
 mkdir -p $R/dev/pts $R/dev/shm
 mount -t devpts devpts $R/dev/pts
 mount -t tmpfs tmpfs $R/dev/shm
-# Keep the host's /tmp reachable (the caller's folder may be under it).
+# /tmp: the host's /tmp (read-only lower layer: the caller's files, a repo
+# cloned below /tmp) with a guest tmpfs on top for writes; plain tmpfs when
+# overlayfs fails.
 mount -o bind $R/tmp /hosttmp || die "bind /tmp"
-mount -t tmpfs -o mode=1777 tmpfs $R/tmp || die "tmpfs /tmp"
+mount -t tmpfs -o mode=755 tmpfs /tmpup || die "tmpfs for /tmp"
+mkdir -p /tmpup/upper /tmpup/work
+chmod 1777 /tmpup/upper
+if ! mount -t overlay -o lowerdir=/hosttmp,upperdir=/tmpup/upper,workdir=/tmpup/work overlay $R/tmp; then
+    say "overlayfs on /tmp failed: plain tmpfs"
+    mount -t tmpfs -o mode=1777 tmpfs $R/tmp || die "tmpfs /tmp"
+    case "$PSSM_CWD" in
+    /tmp/*)
+        mkdir -p "$R$PSSM_CWD"
+        mount -o bind "/hosttmp${PSSM_CWD#/tmp}" "$R$PSSM_CWD" || die "bind $PSSM_CWD"
+        ;;
+    esac
+fi
 mount -t tmpfs -o mode=755 tmpfs $R/run || die "tmpfs /run"
-case "$PSSM_CWD" in
-/tmp/*)
-    mkdir -p "$R$PSSM_CWD"
-    mount -o bind "/hosttmp${PSSM_CWD#/tmp}" "$R$PSSM_CWD" || die "bind $PSSM_CWD"
-    ;;
-esac
 mkdir -p "$R$PSSM_OUT" 2>/dev/null
 mount -t 9p -o trans=virtio,version=9p2000.L,msize=262144 out "$R$PSSM_OUT" || die "mount out share at $PSSM_OUT"
 mkdir -p $R/run/pssm-vm
@@ -382,7 +389,7 @@ build_initrd() {
     (
         set -e
         cd "$w"
-        mkdir -p root/bin root/lib/modules root/proc root/sys root/dev root/ctl root/newroot root/hosttmp root/tmp
+        mkdir -p root/bin root/lib/modules root/proc root/sys root/dev root/ctl root/newroot root/hosttmp root/tmpup root/tmp
         cp "$busybox" root/bin/busybox
         write_init >root/init
         chmod 755 root/init
