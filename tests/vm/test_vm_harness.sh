@@ -2,7 +2,8 @@
 # Script test of run-in-vm.sh itself (always the VM path):
 #  1. one boot: exit status, stdout/stderr streamed separately into a plain
 #     file after and before the caller's own writes, working directory under
-#     /tmp, environment, writable --out folder, read-only host root; and,
+#     /tmp, other host files under /tmp visible, guest writes there kept in
+#     the guest, environment, writable --out folder, read-only host root; and,
 #     nested in the same guest (a kernel with CAN), the native path:
 #     have-native-vcan.sh says yes and run-in-vm.sh --native-if-possible runs
 #     the vcan smoke traffic in a private network namespace;
@@ -27,6 +28,8 @@ fail() {
 # --- 1 -----------------------------------------------------------------
 mkdir -p "$w/cwd" "$w/out"
 echo "caller file" >"$w/cwd/input.txt"
+mkdir -p "$w/elsewhere"
+echo "host file outside the working directory" >"$w/elsewhere/other.txt"
 cat >"$w/cwd/guest.sh" <<'GUEST'
 set -u
 echo "guest stdout 1"
@@ -37,6 +40,8 @@ echo "var=$HARNESS_VAR vm=$PSSM_VM"
 echo "written in the guest" >"$PSSM_VM_OUT/from_guest.txt"
 if touch /etc/pssm-vm-must-fail 2>/dev/null; then echo "root=writable"; else echo "root=read-only"; fi
 echo scratch >/tmp/scratch && echo "tmp=writable"
+echo "other=$(cat "$HARNESS_OTHER")"
+echo "guest wrote" >guest-wrote.txt && echo "cwd-write=$(cat guest-wrote.txt)"
 if "$HARNESS_DIR/have-native-vcan.sh"; then echo "have-native=yes"; else echo "have-native=no"; fi
 mkdir -p "$PSSM_VM_OUT/native"
 "$HARNESS_DIR/run-in-vm.sh" --native-if-possible --vcan 2 --timeout 60 --out "$PSSM_VM_OUT/native" \
@@ -49,7 +54,7 @@ GUEST
     cd "$w/cwd" || exit 1
     {
         echo "caller before"
-        HARNESS_VAR='a b $c' HARNESS_DIR=$here "$run" --timeout 120 --out "$w/out" -- bash guest.sh
+        HARNESS_VAR='a b $c' HARNESS_DIR=$here HARNESS_OTHER=$w/elsewhere/other.txt "$run" --timeout 120 --out "$w/out" -- bash guest.sh
         echo "rc=$?"
         echo "caller after"
     } >"$w/stdout.txt" 2>"$w/stderr.txt"
@@ -61,6 +66,8 @@ input=caller file
 var=a b \$c vm=1
 root=read-only
 tmp=writable
+other=host file outside the working directory
+cwd-write=guest wrote
 have-native=yes
 nested=0
 rc=3
@@ -76,6 +83,7 @@ guest stderr 2" ]; then
     cat "$w/stderr.txt"
 fi
 [ "$(cat "$w/out/from_guest.txt" 2>/dev/null)" = "written in the guest" ] || fail "--out folder not written"
+[ ! -e "$w/cwd/guest-wrote.txt" ] || fail "a guest write below /tmp reached the host"
 if "$here/check_smoke_logs.sh" "$w/out/native"; then
     [ "$(cat "$w/out/native/mode")" = native ] || fail "nested run was not native"
 else
