@@ -7,6 +7,8 @@
 #        run-in-vm.sh [options] --shell
 #
 #   --vcan N              create vcan0..vcan(N-1), up (default 1; 0 allowed)
+#   --mtu 16|72           MTU of those interfaces: 16 classic CAN only, 72 CAN
+#                         FD capable (default 72, as vcan creates them)
 #   --timeout S           kill the VM (or the native command) after S seconds
 #                         and exit 124 (default 300; boot included)
 #   --mem M               guest memory, MiB (default 1024)
@@ -43,6 +45,7 @@ PSSM_VM_DIE_STATUS=125
 export PATH="$PATH:/usr/sbin:/sbin"
 
 vcan=1
+mtu=72
 timeout_s=300
 mem_mib=1024
 smp=1
@@ -62,6 +65,12 @@ while [ $# -gt 0 ]; do
         need_arg "$@"
         is_uint "$2" && [ "$2" -le 64 ] || pssm_vm_die "--vcan '$2': want 0..64"
         vcan=$2
+        shift 2
+        ;;
+    --mtu)
+        need_arg "$@"
+        [ "$2" = 16 ] || [ "$2" = 72 ] || pssm_vm_die "--mtu '$2': want 16 (classic CAN) or 72 (CAN FD)"
+        mtu=$2
         shift 2
         ;;
     --timeout)
@@ -154,15 +163,17 @@ ip link set lo up
 i=0
 while [ "$i" -lt "$1" ]; do
   ip link show "vcan$i" >/dev/null 2>&1 || ip link add dev "vcan$i" type vcan
+  ip link set "vcan$i" down
+  ip link set "vcan$i" mtu "$2"
   ip link set "vcan$i" up
   i=$((i + 1))
 done
-shift
+shift 2
 exec "$@"'
     local rc
     if [ "$(id -u)" -eq 0 ] && unshare --net -- true 2>/dev/null; then
         note "native: private network namespace with $vcan vcan interface(s)"
-        timeout -k 5 "$timeout_s" unshare --net -- /bin/sh -c "$setup" sh "$vcan" "$@" </dev/null
+        timeout -k 5 "$timeout_s" unshare --net -- /bin/sh -c "$setup" sh "$vcan" "$mtu" "$@" </dev/null
         rc=$?
     else
         local i=0
@@ -321,6 +332,7 @@ ip link set lo up || die "lo up"
 i=0
 while [ "$i" -lt "$PSSM_VCAN" ]; do
     ip link add dev "vcan$i" type vcan || die "ip link add vcan$i"
+    ip link set "vcan$i" mtu "$PSSM_MTU" || die "ip link set vcan$i mtu $PSSM_MTU"
     ip link set "vcan$i" up || die "ip link set vcan$i up"
     i=$((i + 1))
 done
@@ -430,6 +442,7 @@ fi
 ctl=$(mktemp -d "$tmp_root/pssm-vm-ctl.XXXXXX") || pssm_vm_die "mktemp failed"
 {
     printf 'PSSM_VCAN=%s\n' "$vcan"
+    printf 'PSSM_MTU=%s\n' "$mtu"
     printf 'PSSM_SHELL=%s\n' "$shell"
     printf "PSSM_CWD='%s'\n" "${cwd//\'/\'\\\'\'}"
     printf "PSSM_OUT='%s'\n" "$out"
