@@ -464,7 +464,7 @@ qargs=(
     -nodefaults -no-user-config -nographic -no-reboot
     -machine "${PSSM_VM_MACHINE:-q35}" -cpu "${PSSM_VM_CPU:-max}" -smp "$smp" -m "$mem_mib"
     -kernel "${PSSM_VM_KERNEL:-$kernel}" -initrd "$initrd"
-    -append "console=ttyS0 ${PSSM_VM_APPEND:-quiet} panic=-1 mitigations=off"
+    -append "console=ttyS0 ${PSSM_VM_APPEND:-quiet} panic=-1 mitigations=off cryptomgr.notests"
     -net none
     -virtfs "local,path=${ctl//,/,,},mount_tag=ctl,security_model=none,multidevs=remap"
     -virtfs "local,path=/,mount_tag=root,security_model=none,readonly=on,multidevs=remap"
