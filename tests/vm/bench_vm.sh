@@ -59,6 +59,11 @@ vm_cansend_us=$("$run" -- bash -c "$spawn_loop"'cansend vcan0 123#0011; done; ec
 native_true_us=$(bash -c "$spawn_loop"'/bin/true; done; echo $((($(date +%s%N) - t0) / 200000))')
 vm_true_us=$("$run" -- bash -c "$spawn_loop"'/bin/true; done; echo $((($(date +%s%N) - t0) / 200000))') || exit 1
 vm2=$("$run" --smp 2 -- bash -c "'$pp' can vcan0 $n && '$pp' unix $n") || exit 1
+# 5. CPU-bound work: floating point in awk, integer work in gzip.
+cpu='TIMEFORMAT=%R; { time awk "BEGIN { s = 0; for (i = 0; i < 3000000; i++) s += sqrt(i); print s }" >/dev/null; time (head -c 20000000 /dev/zero | gzip -1 >/dev/null); } 2>&1'
+read -r -d '' nat_fp nat_gz < <(bash -c "$cpu" | tr '\n' ' '; printf '\0')
+read -r -d '' vm_fp vm_gz < <("$run" -- bash -c "$cpu" | tr '\n' ' '; printf '\0')
+ratio() { awk -v a="$1" -v b="$2" 'BEGIN { if (b > 0) printf "%.1f", a / b; else print "n/a" }'; }
 
 cat <<MD
 ### SocketCAN VM (tests/vm)
@@ -87,4 +92,8 @@ $(row "VM 2 vCPU, AF_UNIX dgram" "$(sed -n 2p <<<"$vm2")")
 One process per frame (a shell loop of 200), microseconds per iteration:
 \`cansend vcan0 123#0011\` in the VM ${vm_cansend_us}, \`/bin/true\` in the VM ${vm_true_us},
 \`/bin/true\` natively ${native_true_us}.
+
+CPU-bound work, seconds (native / VM / slowdown): awk sqrt loop 3e6
+${nat_fp} / ${vm_fp} / $(ratio "$vm_fp" "$nat_fp")x; gzip -1 of 20 MB
+${nat_gz} / ${vm_gz} / $(ratio "$vm_gz" "$nat_gz")x.
 MD
