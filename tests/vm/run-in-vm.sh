@@ -9,6 +9,8 @@
 #   --vcan N              create vcan0..vcan(N-1), up (default 1; 0 allowed)
 #   --mtu 16|72           MTU of those interfaces: 16 classic CAN only, 72 CAN
 #                         FD capable (default 72, as vcan creates them)
+#   --module NAME         also load NAME at boot: can-isotp, can-j1939 or vxcan
+#                         (repeatable; natively: modprobe)
 #   --timeout S           kill the VM (or the native command) after S seconds
 #                         and exit 124 (default 300; boot included)
 #   --mem M               guest memory, MiB (default 1024)
@@ -46,6 +48,7 @@ export PATH="$PATH:/usr/sbin:/sbin"
 
 vcan=1
 mtu=72
+extra_modules=""
 timeout_s=300
 mem_mib=1024
 smp=1
@@ -65,6 +68,12 @@ while [ $# -gt 0 ]; do
         need_arg "$@"
         is_uint "$2" && [ "$2" -le 64 ] || pssm_vm_die "--vcan '$2': want 0..64"
         vcan=$2
+        shift 2
+        ;;
+    --module)
+        need_arg "$@"
+        case "$2" in can-isotp | can-j1939 | vxcan) ;; *) pssm_vm_die "--module '$2': want can-isotp, can-j1939 or vxcan" ;; esac
+        extra_modules="$extra_modules $2"
         shift 2
         ;;
     --mtu)
@@ -170,7 +179,10 @@ while [ "$i" -lt "$1" ]; do
 done
 shift 2
 exec "$@"'
-    local rc
+    local rc m
+    for m in $extra_modules; do
+        [ -d "/sys/module/${m//-/_}" ] || modprobe "$m" || pssm_vm_die "native: modprobe $m failed"
+    done
     if [ "$(id -u)" -eq 0 ] && unshare --net -- true 2>/dev/null; then
         note "native: private network namespace with $vcan vcan interface(s)"
         timeout -k 5 "$timeout_s" unshare --net -- /bin/sh -c "$setup" sh "$vcan" "$mtu" "$@" </dev/null
@@ -268,9 +280,12 @@ fi
 
 # Modules, in load order (dependencies first, from modules.dep).
 modules_wanted="can can-raw can-bcm can-gw can-dev vcan virtio_pci 9pnet_virtio 9p overlay"
+# In the initramfs too, loaded on request (--module); their dependencies are
+# in the list above.
+modules_optional="can-isotp can-j1939 vxcan"
 
 self_hash=$(cat "$0" "$here/lib.sh" | sha256sum | cut -c1-16)
-key=$(printf '%s\n' "$abi" "$kdir" "$modules_wanted" "$self_hash" | sha256sum | cut -c1-16)
+key=$(printf '%s\n' "$abi" "$kdir" "$modules_wanted" "$modules_optional" "$self_hash" | sha256sum | cut -c1-16)
 initrd_dir=$cache/initramfs
 initrd=$initrd_dir/initramfs-$abi-$key.cpio
 
@@ -293,6 +308,7 @@ visit() { # $1 relative module path
     for d in $deps; do visit "$d"; done
     load_order+=("$p")
 }
+optional_paths=()
 resolve_modules() {
     local m p
     for m in $modules_wanted; do
@@ -303,6 +319,27 @@ resolve_modules() {
         fi
         visit "$p"
     done
+    for m in $modules_optional; do
+        p=$(modpath "$m")
+        [ -n "$p" ] && [ -z "${seen[$p]:-}" ] && optional_paths+=("$p")
+    done
+}
+# copy_module PATH LIST: decompress/copy one module into the initramfs tree
+# (cwd = the build folder) and append its file name to LIST.
+copy_module() {
+    local p=$1 list=$2 b
+    b=$(basename "$p")
+    case "$b" in
+    *.ko.xz) xz -dc "$moddir/$p" >"root/lib/modules/${b%.xz}" 2>/dev/null ||
+        "$busybox" xz -dc "$moddir/$p" >"root/lib/modules/${b%.xz}" ;;
+    *.ko.zst) zstd -qdc "$moddir/$p" >"root/lib/modules/${b%.zst}" ;;
+    *.ko.gz) gzip -dc "$moddir/$p" >"root/lib/modules/${b%.gz}" ;;
+    *.ko) cp "$moddir/$p" "root/lib/modules/$b" ;;
+    *) return 3 ;;
+    esac
+    b=${b%.xz}
+    b=${b%.zst}
+    echo "${b%.gz}" >>"$list"
 }
 
 write_init() { # the guest's /init, busybox sh
@@ -327,6 +364,11 @@ done </modules.list
 mount -t 9p -o trans=virtio,version=9p2000.L,msize=262144 ctl /ctl || die "mount ctl share"
 mkdir /ctl/ok 2>/dev/null
 . /ctl/params || die "read /ctl/params"
+for m in $PSSM_MODULES; do
+    f=$(grep -E "^$(echo "$m" | sed 's/[-_]/[-_]/g')\.ko\$" /modules.optional)
+    [ -n "$f" ] || die "module $m is not in the initramfs"
+    insmod "/lib/modules/$f" || die "insmod $f"
+done
 
 ip link set lo up || die "lo up"
 i=0
@@ -406,19 +448,12 @@ build_initrd() {
         write_init >root/init
         chmod 755 root/init
         : >root/modules.list
+        : >root/modules.optional
         for p in "${load_order[@]}"; do
-            b=$(basename "$p")
-            case "$b" in
-            *.ko.xz) xz -dc "$moddir/$p" >"root/lib/modules/${b%.xz}" 2>/dev/null ||
-                "$busybox" xz -dc "$moddir/$p" >"root/lib/modules/${b%.xz}" ;;
-            *.ko.zst) zstd -qdc "$moddir/$p" >"root/lib/modules/${b%.zst}" ;;
-            *.ko.gz) gzip -dc "$moddir/$p" >"root/lib/modules/${b%.gz}" ;;
-            *.ko) cp "$moddir/$p" "root/lib/modules/$b" ;;
-            *) exit 3 ;;
-            esac
-            b=${b%.xz}
-            b=${b%.zst}
-            echo "${b%.gz}" >>root/modules.list
+            copy_module "$p" root/modules.list
+        done
+        for p in "${optional_paths[@]}"; do
+            copy_module "$p" root/modules.optional
         done
         cd root
         find . | sort | "$busybox" cpio -o -H newc >../initrd.cpio 2>/dev/null
@@ -443,6 +478,7 @@ ctl=$(mktemp -d "$tmp_root/pssm-vm-ctl.XXXXXX") || pssm_vm_die "mktemp failed"
 {
     printf 'PSSM_VCAN=%s\n' "$vcan"
     printf 'PSSM_MTU=%s\n' "$mtu"
+    printf "PSSM_MODULES='%s'\n" "$extra_modules"
     printf 'PSSM_SHELL=%s\n' "$shell"
     printf "PSSM_CWD='%s'\n" "${cwd//\'/\'\\\'\'}"
     printf "PSSM_OUT='%s'\n" "$out"
