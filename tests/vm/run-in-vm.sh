@@ -531,6 +531,7 @@ else
     fi
     relay "$ctl/out.fifo" 1
     relay "$ctl/err.fifo" 2
+    # shellcheck disable=SC2054 # commas belong to qemu's option syntax
     qargs+=(-device isa-serial,chardev=con,index=0
         -chardev "file,id=cout,path=$ctl/out.fifo" -device isa-serial,chardev=cout,index=1
         -chardev "file,id=cerr,path=$ctl/err.fifo" -device isa-serial,chardev=cerr,index=2)
