@@ -46,7 +46,8 @@ PATH="$w/bin:$PATH" PSSM_VM_CACHE="$w/empty" "$here/fetch-kernel.sh" >"$w/3.out"
 rc=$?
 [ "$rc" -eq 1 ] || fail "no apt, no cache: exit $rc, want 1"
 grep -q 'apt cannot resolve linux-image-amd64' "$w/3.out" || fail "no apt, no cache: message '$(tail -1 "$w/3.out")'"
-[ -z "$(ls -A "$w/empty/kernel" 2>/dev/null | grep -v '^\.lock$')" ] || fail "no apt, no cache: left files in the cache"
+left=$(find "$w/empty/kernel" -mindepth 1 ! -name .lock 2>/dev/null)
+[ -z "$left" ] || fail "no apt, no cache: left in the cache: $left"
 
 # --- 3 -----------------------------------------------------------------
 mkdir -p "$w/cached/kernel/linux-image-9.9.9-1-amd64_9.9.9-1"
