@@ -7,6 +7,10 @@
 #        run-in-vm.sh [options] --shell
 #
 #   --vcan N              create vcan0..vcan(N-1), up (default 1; 0 allowed)
+#   --mtu 16|72           MTU of those interfaces: 16 classic CAN only, 72 CAN
+#                         FD capable (default 72, as vcan creates them)
+#   --module NAME         also load NAME at boot: can-isotp, can-j1939 or vxcan
+#                         (repeatable; natively: modprobe)
 #   --timeout S           kill the VM (or the native command) after S seconds
 #                         and exit 124 (default 300; boot included)
 #   --mem M               guest memory, MiB (default 1024)
@@ -26,9 +30,8 @@
 # The guest chroots into the host's root, shared read-only over 9p, so host
 # binaries run unchanged, in the caller's working directory, with the
 # caller's exported environment plus PSSM_VM=1 and PSSM_VM_OUT (the native
-# path sets PSSM_VM=0).  /tmp, /run and
-# /dev/shm are guest tmpfs (a working directory below /tmp stays visible, read
-# only; /tmp itself as working directory shows the empty guest tmpfs).  COMMAND's stdin is /dev/null; its stdout and stderr
+# path sets PSSM_VM=0).  /tmp shows the host's /tmp with a guest tmpfs layered
+# on top (overlayfs: writes stay in the guest); /run and /dev/shm are tmpfs.  COMMAND's stdin is /dev/null; its stdout and stderr
 # are streamed to ours (separately).  Exit status: COMMAND's; 124 on timeout;
 # 125 when the VM or the harness failed (the console tail is printed).
 #
@@ -39,10 +42,13 @@ set -uo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 # shellcheck source=lib.sh
 . "$here/lib.sh"
+# shellcheck disable=SC2034 # read by pssm_vm_die in lib.sh
 PSSM_VM_DIE_STATUS=125
 export PATH="$PATH:/usr/sbin:/sbin"
 
 vcan=1
+mtu=72
+extra_modules=""
 timeout_s=300
 mem_mib=1024
 smp=1
@@ -62,6 +68,18 @@ while [ $# -gt 0 ]; do
         need_arg "$@"
         is_uint "$2" && [ "$2" -le 64 ] || pssm_vm_die "--vcan '$2': want 0..64"
         vcan=$2
+        shift 2
+        ;;
+    --module)
+        need_arg "$@"
+        case "$2" in can-isotp | can-j1939 | vxcan) ;; *) pssm_vm_die "--module '$2': want can-isotp, can-j1939 or vxcan" ;; esac
+        extra_modules="$extra_modules $2"
+        shift 2
+        ;;
+    --mtu)
+        need_arg "$@"
+        [ "$2" = 16 ] || [ "$2" = 72 ] || pssm_vm_die "--mtu '$2': want 16 (classic CAN) or 72 (CAN FD)"
+        mtu=$2
         shift 2
         ;;
     --timeout)
@@ -154,15 +172,20 @@ ip link set lo up
 i=0
 while [ "$i" -lt "$1" ]; do
   ip link show "vcan$i" >/dev/null 2>&1 || ip link add dev "vcan$i" type vcan
+  ip link set "vcan$i" down
+  ip link set "vcan$i" mtu "$2"
   ip link set "vcan$i" up
   i=$((i + 1))
 done
-shift
+shift 2
 exec "$@"'
-    local rc
+    local rc m
+    for m in $extra_modules; do
+        [ -d "/sys/module/${m//-/_}" ] || modprobe "$m" || pssm_vm_die "native: modprobe $m failed"
+    done
     if [ "$(id -u)" -eq 0 ] && unshare --net -- true 2>/dev/null; then
         note "native: private network namespace with $vcan vcan interface(s)"
-        timeout -k 5 "$timeout_s" unshare --net -- /bin/sh -c "$setup" sh "$vcan" "$@" </dev/null
+        timeout -k 5 "$timeout_s" unshare --net -- /bin/sh -c "$setup" sh "$vcan" "$mtu" "$@" </dev/null
         rc=$?
     else
         local i=0
@@ -224,7 +247,9 @@ moddir=$kdir/lib/modules/$abi
 kernel=$vmlinuz
 if grep -q '^CONFIG_PVH=y' "$kdir/boot/config-$abi" 2>/dev/null; then
     if [ ! -s "$kdir/vmlinux-$abi" ]; then
-        /usr/bin/python3 - "$vmlinuz" "$kdir/vmlinux-$abi" <<'PY' || rm -f "$kdir/vmlinux-$abi.tmp"
+        exec 8>"$cache/.build.lock" && flock 8
+        [ -s "$kdir/vmlinux-$abi" ] || /usr/bin/python3 - "$vmlinuz" "$kdir/vmlinux-$abi" <<'PY'
+
 import lzma, os, sys, zlib
 src, dst = sys.argv[1], sys.argv[2]
 data = open(src, "rb").read()
@@ -238,19 +263,29 @@ else:
         out = zlib.decompressobj(16 + zlib.MAX_WBITS).decompress(data[i:])
 if not out or out[:4] != b"\x7fELF":
     sys.exit(1)
-with open(dst + ".tmp", "wb") as f:
-    f.write(out)
-os.replace(dst + ".tmp", dst)
+tmp = "%s.tmp.%d" % (dst, os.getpid())
+try:
+    with open(tmp, "wb") as f:
+        f.write(out)
+    os.replace(tmp, dst)
+except OSError:
+    if os.path.exists(tmp):
+        os.unlink(tmp)
+    raise
 PY
+        exec 8>&-
     fi
     [ -s "$kdir/vmlinux-$abi" ] && kernel=$kdir/vmlinux-$abi
 fi
 
 # Modules, in load order (dependencies first, from modules.dep).
-modules_wanted="can can-raw can-bcm can-gw can-dev vcan virtio_pci 9pnet_virtio 9p"
+modules_wanted="can can-raw can-bcm can-gw can-dev vcan virtio_pci 9pnet_virtio 9p overlay"
+# In the initramfs too, loaded on request (--module); their dependencies are
+# in the list above.
+modules_optional="can-isotp can-j1939 vxcan"
 
 self_hash=$(cat "$0" "$here/lib.sh" | sha256sum | cut -c1-16)
-key=$(printf '%s\n' "$abi" "$kdir" "$modules_wanted" "$self_hash" | sha256sum | cut -c1-16)
+key=$(printf '%s\n' "$abi" "$kdir" "$modules_wanted" "$modules_optional" "$self_hash" | sha256sum | cut -c1-16)
 initrd_dir=$cache/initramfs
 initrd=$initrd_dir/initramfs-$abi-$key.cpio
 
@@ -273,6 +308,7 @@ visit() { # $1 relative module path
     for d in $deps; do visit "$d"; done
     load_order+=("$p")
 }
+optional_paths=()
 resolve_modules() {
     local m p
     for m in $modules_wanted; do
@@ -283,6 +319,27 @@ resolve_modules() {
         fi
         visit "$p"
     done
+    for m in $modules_optional; do
+        p=$(modpath "$m")
+        [ -n "$p" ] && [ -z "${seen[$p]:-}" ] && optional_paths+=("$p")
+    done
+}
+# copy_module PATH LIST: decompress/copy one module into the initramfs tree
+# (cwd = the build folder) and append its file name to LIST.
+copy_module() {
+    local p=$1 list=$2 b
+    b=$(basename "$p")
+    case "$b" in
+    *.ko.xz) xz -dc "$moddir/$p" >"root/lib/modules/${b%.xz}" 2>/dev/null ||
+        "$busybox" xz -dc "$moddir/$p" >"root/lib/modules/${b%.xz}" ;;
+    *.ko.zst) zstd -qdc "$moddir/$p" >"root/lib/modules/${b%.zst}" ;;
+    *.ko.gz) gzip -dc "$moddir/$p" >"root/lib/modules/${b%.gz}" ;;
+    *.ko) cp "$moddir/$p" "root/lib/modules/$b" ;;
+    *) return 3 ;;
+    esac
+    b=${b%.xz}
+    b=${b%.zst}
+    echo "${b%.gz}" >>"$list"
 }
 
 write_init() { # the guest's /init, busybox sh
@@ -307,34 +364,48 @@ done </modules.list
 mount -t 9p -o trans=virtio,version=9p2000.L,msize=262144 ctl /ctl || die "mount ctl share"
 mkdir /ctl/ok 2>/dev/null
 . /ctl/params || die "read /ctl/params"
+for m in $PSSM_MODULES; do
+    f=$(grep -E "^$(echo "$m" | sed 's/[-_]/[-_]/g')\.ko\$" /modules.optional)
+    [ -n "$f" ] || die "module $m is not in the initramfs"
+    insmod "/lib/modules/$f" || die "insmod $f"
+done
 
 ip link set lo up || die "lo up"
 i=0
 while [ "$i" -lt "$PSSM_VCAN" ]; do
     ip link add dev "vcan$i" type vcan || die "ip link add vcan$i"
+    ip link set "vcan$i" mtu "$PSSM_MTU" || die "ip link set vcan$i mtu $PSSM_MTU"
     ip link set "vcan$i" up || die "ip link set vcan$i up"
     i=$((i + 1))
 done
 cut -d' ' -f1 /proc/uptime >/ctl/vcan_up_s
 
 R=/newroot
-mount -t 9p -o trans=virtio,version=9p2000.L,msize=262144,cache=loose,ro root $R || die "mount host root"
+mount -t 9p -o "trans=virtio,version=9p2000.L,msize=262144,$PSSM_ROOT_OPTS,ro" root $R || die "mount host root"
 mount -t proc proc $R/proc || die "proc"
 mount -t sysfs sysfs $R/sys || die "sysfs"
 mount -t devtmpfs devtmpfs $R/dev || die "devtmpfs"
 mkdir -p $R/dev/pts $R/dev/shm
 mount -t devpts devpts $R/dev/pts
 mount -t tmpfs tmpfs $R/dev/shm
-# Keep the host's /tmp reachable (the caller's folder may be under it).
+# /tmp: the host's /tmp (read-only lower layer: the caller's files, a repo
+# cloned below /tmp) with a guest tmpfs on top for writes; plain tmpfs when
+# overlayfs fails.
 mount -o bind $R/tmp /hosttmp || die "bind /tmp"
-mount -t tmpfs -o mode=1777 tmpfs $R/tmp || die "tmpfs /tmp"
+mount -t tmpfs -o mode=755 tmpfs /tmpup || die "tmpfs for /tmp"
+mkdir -p /tmpup/upper /tmpup/work
+chmod 1777 /tmpup/upper
+if ! mount -t overlay -o lowerdir=/hosttmp,upperdir=/tmpup/upper,workdir=/tmpup/work overlay $R/tmp; then
+    say "overlayfs on /tmp failed: plain tmpfs"
+    mount -t tmpfs -o mode=1777 tmpfs $R/tmp || die "tmpfs /tmp"
+    case "$PSSM_CWD" in
+    /tmp/*)
+        mkdir -p "$R$PSSM_CWD"
+        mount -o bind "/hosttmp${PSSM_CWD#/tmp}" "$R$PSSM_CWD" || die "bind $PSSM_CWD"
+        ;;
+    esac
+fi
 mount -t tmpfs -o mode=755 tmpfs $R/run || die "tmpfs /run"
-case "$PSSM_CWD" in
-/tmp/*)
-    mkdir -p "$R$PSSM_CWD"
-    mount -o bind "/hosttmp${PSSM_CWD#/tmp}" "$R$PSSM_CWD" || die "bind $PSSM_CWD"
-    ;;
-esac
 mkdir -p "$R$PSSM_OUT" 2>/dev/null
 mount -t 9p -o trans=virtio,version=9p2000.L,msize=262144 out "$R$PSSM_OUT" || die "mount out share at $PSSM_OUT"
 mkdir -p $R/run/pssm-vm
@@ -372,24 +443,17 @@ build_initrd() {
     (
         set -e
         cd "$w"
-        mkdir -p root/bin root/lib/modules root/proc root/sys root/dev root/ctl root/newroot root/hosttmp root/tmp
+        mkdir -p root/bin root/lib/modules root/proc root/sys root/dev root/ctl root/newroot root/hosttmp root/tmpup root/tmp
         cp "$busybox" root/bin/busybox
         write_init >root/init
         chmod 755 root/init
         : >root/modules.list
+        : >root/modules.optional
         for p in "${load_order[@]}"; do
-            b=$(basename "$p")
-            case "$b" in
-            *.ko.xz) xz -dc "$moddir/$p" >"root/lib/modules/${b%.xz}" 2>/dev/null ||
-                "$busybox" xz -dc "$moddir/$p" >"root/lib/modules/${b%.xz}" ;;
-            *.ko.zst) zstd -qdc "$moddir/$p" >"root/lib/modules/${b%.zst}" ;;
-            *.ko.gz) gzip -dc "$moddir/$p" >"root/lib/modules/${b%.gz}" ;;
-            *.ko) cp "$moddir/$p" "root/lib/modules/$b" ;;
-            *) exit 3 ;;
-            esac
-            b=${b%.xz}
-            b=${b%.zst}
-            echo "${b%.gz}" >>root/modules.list
+            copy_module "$p" root/modules.list
+        done
+        for p in "${optional_paths[@]}"; do
+            copy_module "$p" root/modules.optional
         done
         cd root
         find . | sort | "$busybox" cpio -o -H newc >../initrd.cpio 2>/dev/null
@@ -403,16 +467,23 @@ build_initrd() {
     find "$initrd_dir" -maxdepth 1 -name 'initramfs-*.cpio' ! -name "$(basename "$initrd")" -mtime +1 -delete 2>/dev/null
     note "built $initrd"
 }
-[ -s "$initrd" ] || build_initrd
+if [ ! -s "$initrd" ]; then
+    exec 8>"$cache/.build.lock" && flock 8
+    [ -s "$initrd" ] || build_initrd
+    exec 8>&-
+fi
 
 # Control share: parameters and the command for the guest, status back.
 ctl=$(mktemp -d "$tmp_root/pssm-vm-ctl.XXXXXX") || pssm_vm_die "mktemp failed"
 {
     printf 'PSSM_VCAN=%s\n' "$vcan"
+    printf 'PSSM_MTU=%s\n' "$mtu"
+    printf "PSSM_MODULES='%s'\n" "$extra_modules"
     printf 'PSSM_SHELL=%s\n' "$shell"
     printf "PSSM_CWD='%s'\n" "${cwd//\'/\'\\\'\'}"
     printf "PSSM_OUT='%s'\n" "$out"
     printf "PSSM_BASH='%s'\n" "$BASH"
+    printf "PSSM_ROOT_OPTS='%s'\n" "${PSSM_VM_ROOT_OPTS:-cache=loose}"
 } >"$ctl/params"
 {
     echo "# generated by run-in-vm.sh: the caller's environment and command"
@@ -427,9 +498,9 @@ ctl=$(mktemp -d "$tmp_root/pssm-vm-ctl.XXXXXX") || pssm_vm_die "mktemp failed"
 console=$ctl/console.log
 qargs=(
     -nodefaults -no-user-config -nographic -no-reboot
-    -machine "${PSSM_VM_MACHINE:-q35}" -cpu max -smp "$smp" -m "$mem_mib"
+    -machine "${PSSM_VM_MACHINE:-q35}" -cpu "${PSSM_VM_CPU:-max}" -smp "$smp" -m "$mem_mib"
     -kernel "${PSSM_VM_KERNEL:-$kernel}" -initrd "$initrd"
-    -append "console=ttyS0 ${PSSM_VM_APPEND:-quiet} panic=-1 mitigations=off"
+    -append "console=ttyS0 ${PSSM_VM_APPEND:-quiet} panic=-1 mitigations=off cryptomgr.notests"
     -net none
     -virtfs "local,path=${ctl//,/,,},mount_tag=ctl,security_model=none,multidevs=remap"
     -virtfs "local,path=/,mount_tag=root,security_model=none,readonly=on,multidevs=remap"
@@ -460,6 +531,7 @@ else
     fi
     relay "$ctl/out.fifo" 1
     relay "$ctl/err.fifo" 2
+    # shellcheck disable=SC2054 # commas belong to qemu's option syntax
     qargs+=(-device isa-serial,chardev=con,index=0
         -chardev "file,id=cout,path=$ctl/out.fifo" -device isa-serial,chardev=cout,index=1
         -chardev "file,id=cerr,path=$ctl/err.fifo" -device isa-serial,chardev=cerr,index=2)
