@@ -295,7 +295,11 @@ def parse_dbc(path):
             sg.minimum = Fraction(m.group(9))
             sg.maximum = Fraction(m.group(10))
             sg.unit = m.group(11)
-            sg.receivers = [r for r in re.split(r"[\s,]+", m.group(12).strip()) if r]
+            rtext = m.group(12).strip()
+            if re.search(r"[^\s,]\s+[^\s,]", rtext):
+                err(lineno, "signal '%s': receivers must be separated by commas (%s)"
+                    % (sg.name, rtext))
+            sg.receivers = [r.strip() for r in rtext.split(",") if r.strip()]
             msg.signals.append(sg)
             continue
         if kw in STATEMENT_KEYWORDS:
@@ -777,6 +781,7 @@ def emit_common(dbs):
                "    uint16_t phase;             /* minor frame within rate_div */\n"
                "    uint16_t rx_timeout_frames; /* stale after this many frames, 0 = no timeout */\n"
                "    uint16_t e2e_data_id;       /* E2E data id folded into the CRC */\n"
+               "    uint16_t cycle_time_ms;     /* GenMsgCycleTime (event: minimum interval) */\n"
                "    const char *name;           /* DBC message name */\n"
                "} pssm_can_msg_info_t;\n\n")
     out.append("#endif /* PSSM_CAN_COMMON_H */\n")
@@ -999,11 +1004,11 @@ def emit_source(db, real_float):
             e2e = 1 if msg_attr(db, m, "PssmE2E") else 0
             out.append("    {PSSM_CAN_%s_FRAME_ID, PSSM_CAN_%s_LENGTH, PSSM_CAN_DIR_%s, %d, %d, "
                        "PSSM_CAN_%s_RATE_DIV, PSSM_CAN_%s_PHASE, PSSM_CAN_%s_RX_TIMEOUT_FRAMES, "
-                       "%du, PSSM_CAN_%s_NAME},\n"
+                       "%du, PSSM_CAN_%s_CYCLE_TIME_MS, PSSM_CAN_%s_NAME},\n"
                        % (U, U, d, 1 if m.extended else 0, e2e, U, U, U,
-                          msg_attr(db, m, "PssmE2EDataId") if e2e else 0, U))
+                          msg_attr(db, m, "PssmE2EDataId") if e2e else 0, U, U))
         if not rows:
-            out.append("    {0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, NULL},\n")
+            out.append("    {0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, NULL},\n")
         out.append("};\n\n")
         rx = [m for m, d in rows if d == "RX"]
         out.append("const hal_can_filter_t pssm_can_%s_%s_filters[%d] = {\n"
@@ -1062,8 +1067,9 @@ def emit_testtab(db, real_float):
     for m in db.messages:
         n = lname(m)
         out.append("    {\"%s\", PSSM_CAN_%s_FRAME_ID, PSSM_CAN_%s_LENGTH, sizeof(struct pssm_can_%s_t), "
-                   "PSSM_CAN_%s_E2E, pack_%s, unpack_%s, init_%s, sigs_%s, %du},\n"
-                   % (m.name, m.name.upper(), m.name.upper(), n, m.name.upper(), n, n, n, n, len(m.signals)))
+                   "PSSM_CAN_%s_E2E, %du, pack_%s, unpack_%s, init_%s, sigs_%s, %du},\n"
+                   % (m.name, m.name.upper(), m.name.upper(), n, m.name.upper(),
+                      msg_attr(db, m, "PssmE2EDataId") or 0, n, n, n, n, len(m.signals)))
     out.append("};\n\nconst size_t pssm_can_test_%s_msg_count = %du;\n" % (db.stem, len(db.messages)))
     return "".join(out)
 
@@ -1080,7 +1086,7 @@ def emit_testtab_header(dbs):
                "    double (*decode)(int64_t raw);\n    bool (*is_in_range)(int64_t raw);\n"
                "} pssm_can_test_sig_t;\n\n")
     out.append("typedef struct {\n    const char *name;\n    uint32_t id;\n    uint8_t length;\n"
-               "    size_t struct_size;\n    int e2e;\n"
+               "    size_t struct_size;\n    int e2e;\n    uint16_t e2e_data_id;\n"
                "    int (*pack)(uint8_t *dst, const void *msg, size_t size);\n"
                "    int (*unpack)(void *msg, const uint8_t *src, size_t size);\n"
                "    int (*init)(void *msg);\n    const pssm_can_test_sig_t *sigs;\n"
@@ -1194,6 +1200,7 @@ def main(argv):
     try:
         dbs = load(paths)
         if mode == "gen":
+            dbs = sorted(dbs, key=lambda d: d.stem)
             if not out_dir:
                 sys.stderr.write("dbcgen: gen needs --out DIR\n")
                 return 2

@@ -32,3 +32,6 @@ $(call objs,tests/unit/can/test_can_golden.c): EXTRA_CFLAGS := -I$(CAN_FIX_DIR)
 $(eval $(call unit_test,test_can_codec,tests/unit/can/test_can_codec.c,pssm_can_testtab_rig pssm_can_golden pssm_can_rig,-lm))
 $(eval $(call unit_test,test_can_codec_fw,tests/unit/can/test_can_codec_fw.c,pssm_can_testtab_fw pssm_can_golden_fw pssm_can_fw,-lm))
 $(call objs,tests/unit/can/test_can_codec.c tests/unit/can/test_can_codec_fw.c): EXTRA_CFLAGS := $(CAN_TEST_CFLAGS)
+
+$(eval $(call unit_test,test_can_nodes,tests/unit/can/test_can_nodes.c,pssm_can_rig))
+$(call objs,tests/unit/can/test_can_nodes.c): EXTRA_CFLAGS := -DPSSM_CAN_DBC_DIR='"$(CURDIR)/can_dbc"'
