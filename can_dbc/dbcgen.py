@@ -756,6 +756,12 @@ def emit_common(dbs):
     out.append("#ifdef PSSM_CAN_REAL_FLOAT\ntypedef float pssm_can_real_t;\n"
                "#define PSSM_CAN_R(x) x##f\n#else\ntypedef double pssm_can_real_t;\n"
                "#define PSSM_CAN_R(x) x\n#endif\n\n")
+    out.append("/* The float build names its _encode/_decode functions with a suffix\n"
+               " * _f32 (macros below each prototype map the documented names), so an\n"
+               " * object compiled for one real type cannot link against the other\n"
+               " * library: a mismatch is a link error, never silently wrong values. */\n")
+    out.append("#ifdef PSSM_CAN_REAL_FLOAT\n#define PSSM_CAN_REAL_FN(name) name##_f32\n#else\n"
+               "#define PSSM_CAN_REAL_FN(name) name\n#endif\n\n")
     out.append("/* Error returned (negated) by _pack/_unpack: bad argument or buffer too short. */\n")
     out.append("#define PSSM_CAN_EINVAL 22\n\n")
     out.append("#define PSSM_CAN_MINOR_FRAME_HZ %du /* minor frame 1/140 s */\n" % MINOR_FRAME_HZ)
@@ -784,6 +790,9 @@ def emit_common(dbs):
                "    uint16_t cycle_time_ms;     /* GenMsgCycleTime (event: minimum interval) */\n"
                "    const char *name;           /* DBC message name */\n"
                "} pssm_can_msg_info_t;\n\n")
+    out.append("/* True when a cyclic message M is due in minor frame FRAME. */\n"
+               "static inline bool pssm_can_msg_due(const pssm_can_msg_info_t *m, uint32_t frame)\n"
+               "{\n    return (m != NULL) && (m->rate_div != 0u) && ((frame % m->rate_div) == m->phase);\n}\n\n")
     out.append("#endif /* PSSM_CAN_COMMON_H */\n")
     return "".join(out)
 
@@ -856,6 +865,10 @@ def emit_header(db, dbs):
         out.append("int pssm_can_%s_init(struct pssm_can_%s_t *msg_p);\n" % (n, n))
         for s in m.signals:
             t = s.ctype()
+            out.append("#define pssm_can_%s_%s_encode PSSM_CAN_REAL_FN(pssm_can_%s_%s_encode)\n"
+                       % (n, s.name, n, s.name))
+            out.append("#define pssm_can_%s_%s_decode PSSM_CAN_REAL_FN(pssm_can_%s_%s_decode)\n"
+                       % (n, s.name, n, s.name))
             out.append("%s pssm_can_%s_%s_encode(pssm_can_real_t value);\n" % (t, n, s.name))
             out.append("pssm_can_real_t pssm_can_%s_%s_decode(%s value);\n" % (n, s.name, t))
             out.append("bool pssm_can_%s_%s_is_in_range(%s value);\n" % (n, s.name, t))
@@ -867,6 +880,9 @@ def emit_header(db, dbs):
         rows = node_rows(db, nd)
         nrx = len([r for r in rows if r[1] == "RX"])
         out.append("#define PSSM_CAN_%s_%s_MSG_COUNT (%du)\n" % (up, nd.upper(), len(rows)))
+        for k, (m, d) in enumerate(rows):
+            out.append("#define PSSM_CAN_%s_%s_ROW_%s (%du) /* %s */\n"
+                       % (up, nd.upper(), m.name.upper(), k, d))
         out.append("extern const pssm_can_msg_info_t pssm_can_%s_%s_msgs[%d];\n"
                    % (db.stem, ln, max(len(rows), 1)))
         out.append("#define PSSM_CAN_%s_%s_FILTER_COUNT (%du)\n" % (up, nd.upper(), nrx))

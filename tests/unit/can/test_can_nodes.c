@@ -159,6 +159,36 @@ static void test_aircraft_tables(void **state)
     assert_memory_equal(fa, fb, 8);
 }
 
+static void test_schedule(void **state)
+{
+    (void)state;
+    /* Over one second every cyclic message is due 140 / rate_div times, in
+     * the frames k with k % rate_div == phase; event messages never. */
+    for (size_t i = 0; i < PSSM_CAN_ENGINE_IO_DECU_MSG_COUNT; i++) {
+        const pssm_can_msg_info_t *m = &pssm_can_engine_io_decu_msgs[i];
+        unsigned n = 0;
+        for (uint32_t k = 0; k < 140u * 3u; k++) {
+            if (pssm_can_msg_due(m, k)) {
+                n++;
+                assert_int_equal(k % m->rate_div, m->phase);
+            }
+        }
+        assert_int_equal(n, m->rate_div ? 3u * 140u / m->rate_div : 0u);
+    }
+    assert_false(pssm_can_msg_due(NULL, 0));
+    /* Frame numbers near the 32-bit wrap stay on the schedule for divisors of 2^32. */
+    const pssm_can_msg_info_t *ps =
+        &pssm_can_engine_io_decu_msgs[PSSM_CAN_ENGINE_IO_DECU_ROW_ENG_PRESS];
+    assert_true(pssm_can_msg_due(ps, 0xFFFFFFFEu) == (ps->phase == 0));
+    /* Row macros index the tables. */
+    assert_int_equal(pssm_can_engine_io_decu_msgs[PSSM_CAN_ENGINE_IO_DECU_ROW_ENG_SPEEDS].id,
+                     PSSM_CAN_ENG_SPEEDS_FRAME_ID);
+    assert_int_equal(pssm_can_engine_io_rig_msgs[PSSM_CAN_ENGINE_IO_RIG_ROW_DECU_SYNC_ACK].id,
+                     PSSM_CAN_DECU_SYNC_ACK_FRAME_ID);
+    assert_int_equal(pssm_can_aircraft_decu2_msgs[PSSM_CAN_AIRCRAFT_DECU2_ROW_ACFT_ENG_CMD_E2].id,
+                     PSSM_CAN_ACFT_ENG_CMD_E2_FRAME_ID);
+}
+
 /* Worst-case frame length, 11-bit id (Davis et al. 2007). */
 static unsigned frame_bits(unsigned dlc)
 {
@@ -255,9 +285,8 @@ static void test_dbc_hash(void **state)
 int main(void)
 {
     const struct CMUnitTest tests[] = {
-        cmocka_unit_test(test_engine_io_tables),
-        cmocka_unit_test(test_aircraft_tables),
-        cmocka_unit_test(test_bus_load),
+        cmocka_unit_test(test_engine_io_tables), cmocka_unit_test(test_aircraft_tables),
+        cmocka_unit_test(test_schedule),         cmocka_unit_test(test_bus_load),
         cmocka_unit_test(test_dbc_hash),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
