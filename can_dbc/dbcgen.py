@@ -757,11 +757,10 @@ def emit_common(dbs):
                "#define PSSM_CAN_R(x) x##f\n#else\ntypedef double pssm_can_real_t;\n"
                "#define PSSM_CAN_R(x) x\n#endif\n\n")
     out.append("/* The float build names its _encode/_decode functions with a suffix\n"
-               " * _f32 (macros below each prototype map the documented names), so an\n"
-               " * object compiled for one real type cannot link against the other\n"
-               " * library: a mismatch is a link error, never silently wrong values. */\n")
-    out.append("#ifdef PSSM_CAN_REAL_FLOAT\n#define PSSM_CAN_REAL_FN(name) name##_f32\n#else\n"
-               "#define PSSM_CAN_REAL_FN(name) name\n#endif\n\n")
+               " * _f32 (static inline wrappers in the headers keep the documented\n"
+               " * names), so an object compiled for one real type cannot link against\n"
+               " * the other library: a mismatch is a link error, never silently wrong\n"
+               " * values. */\n\n")
     out.append("/* Error returned (negated) by _pack/_unpack: bad argument or buffer too short. */\n")
     out.append("#define PSSM_CAN_EINVAL 22\n\n")
     out.append("#define PSSM_CAN_MINOR_FRAME_HZ %du /* minor frame 1/140 s */\n" % MINOR_FRAME_HZ)
@@ -865,14 +864,24 @@ def emit_header(db, dbs):
         out.append("int pssm_can_%s_init(struct pssm_can_%s_t *msg_p);\n" % (n, n))
         for s in m.signals:
             t = s.ctype()
-            out.append("#define pssm_can_%s_%s_encode PSSM_CAN_REAL_FN(pssm_can_%s_%s_encode)\n"
-                       % (n, s.name, n, s.name))
-            out.append("#define pssm_can_%s_%s_decode PSSM_CAN_REAL_FN(pssm_can_%s_%s_decode)\n"
-                       % (n, s.name, n, s.name))
-            out.append("%s pssm_can_%s_%s_encode(pssm_can_real_t value);\n" % (t, n, s.name))
-            out.append("pssm_can_real_t pssm_can_%s_%s_decode(%s value);\n" % (n, s.name, t))
             out.append("bool pssm_can_%s_%s_is_in_range(%s value);\n" % (n, s.name, t))
-        out.append("\n")
+        out.append("#ifdef PSSM_CAN_REAL_FLOAT\n")
+        for s in m.signals:
+            t = s.ctype()
+            f = "pssm_can_%s_%s" % (n, s.name)
+            out.append("%s %s_encode_f32(pssm_can_real_t value);\n" % (t, f))
+            out.append("pssm_can_real_t %s_decode_f32(%s value);\n" % (f, t))
+            out.append("static inline %s %s_encode(pssm_can_real_t value)\n{\n"
+                       "    return %s_encode_f32(value);\n}\n" % (t, f, f))
+            out.append("static inline pssm_can_real_t %s_decode(%s value)\n{\n"
+                       "    return %s_decode_f32(value);\n}\n" % (f, t, f))
+        out.append("#else\n")
+        for s in m.signals:
+            t = s.ctype()
+            f = "pssm_can_%s_%s" % (n, s.name)
+            out.append("%s %s_encode(pssm_can_real_t value);\n" % (t, f))
+            out.append("pssm_can_real_t %s_decode(%s value);\n" % (f, t))
+        out.append("#endif\n\n")
     # Node tables.
     out.append("/* Per-node message tables and acceptance filters. */\n")
     for nd in db.nodes:
@@ -983,7 +992,8 @@ def emit_source(db, real_float):
         for s in m.signals:
             t = s.ctype()
             flo, fhi = s.field_range()
-            out.append("%s pssm_can_%s_%s_encode(pssm_can_real_t value)\n{\n" % (t, n, s.name))
+            sfx = "_f32" if real_float else ""
+            out.append("%s pssm_can_%s_%s_encode%s(pssm_can_real_t value)\n{\n" % (t, n, s.name, sfx))
             out.append("    pssm_can_real_t raw = (value - %s) / %s;\n\n" % (c_real(s.offset), c_real(s.factor)))
             out.append("    /* Saturate to the field (NaN -> field minimum), round to nearest. */\n")
             out.append("    if (!(raw > %s)) {\n        return %s;\n    }\n" % (c_real(Fraction(flo)), c_int(flo, s)))
@@ -993,7 +1003,7 @@ def emit_source(db, real_float):
                            "(raw - PSSM_CAN_R(0.5)));\n}\n\n" % t)
             else:
                 out.append("    return (%s)(raw + PSSM_CAN_R(0.5));\n}\n\n" % t)
-            out.append("pssm_can_real_t pssm_can_%s_%s_decode(%s value)\n{\n" % (n, s.name, t))
+            out.append("pssm_can_real_t pssm_can_%s_%s_decode%s(%s value)\n{\n" % (n, s.name, sfx, t))
             out.append("    return ((pssm_can_real_t)value * %s) + %s;\n}\n\n" % (c_real(s.factor), c_real(s.offset)))
             out.append("bool pssm_can_%s_%s_is_in_range(%s value)\n{\n" % (n, s.name, t))
             rlo, rhi = s.raw_range()

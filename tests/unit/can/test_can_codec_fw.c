@@ -1,3 +1,3 @@
 /* The codec round trip with float physical values (firmware library). */
 #define PSSM_CAN_REAL_FLOAT 1
-#include "test_can_codec.c"
+#include "test_can_codec_impl.h"

@@ -73,6 +73,9 @@ static void check_filters(const node_t *nd)
         }
         if (m->dir == PSSM_CAN_DIR_RX) {
             n_rx++;
+            if (matches != 1) {
+                print_error("%s: %s matches %d filters\n", nd->name, m->name, matches);
+            }
             assert_int_equal(matches, 1);
         } else {
             assert_int_equal(m->dir, PSSM_CAN_DIR_TX);
