@@ -158,6 +158,8 @@ RE_SG = re.compile(
     r"\"([^\"]*)\"\s*(.*)$"
 )
 RE_IDENT = re.compile(r"^[A-Za-z_][A-Za-z0-9_]*$")
+RE_MSG_NAME = re.compile(r"^[A-Z][A-Z0-9_]*$")
+RE_SIG_NAME = re.compile(r"^[a-z][a-z0-9_]*$")
 
 
 def tokenize(text):
@@ -471,8 +473,8 @@ def validate(db):
     ids = {}
     e2e_ids = {}
     for m in db.messages:
-        if not RE_IDENT.match(m.name):
-            err(m.line, "bad message name '%s'" % m.name)
+        if not RE_MSG_NAME.match(m.name):
+            err(m.line, "message name '%s' must be UPPER_CASE (A-Z, 0-9, _)" % m.name)
         if m.name in names:
             err(m.line, "message name %s already used at line %d" % (m.name, names[m.name]))
         names[m.name] = m.line
@@ -517,8 +519,8 @@ def validate(db):
             if s.name in snames:
                 err(s.line, "%s: duplicate signal name" % where)
             snames[s.name] = s.line
-            if not RE_IDENT.match(s.name):
-                err(s.line, "%s: bad name" % where)
+            if not RE_SIG_NAME.match(s.name):
+                err(s.line, "%s: signal name must be lower_case (a-z, 0-9, _) with its unit" % where)
             if not 1 <= s.length <= 64:
                 err(s.line, "%s: length %d not in 1..64" % (where, s.length))
                 continue

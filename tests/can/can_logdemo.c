@@ -91,8 +91,11 @@ int main(int argc, char **argv)
                 if (m->unpack(back, f, m->length) != 0) {
                     return 1;
                 }
-                fprintf(log, "(%" PRIu64 ".%06" PRIu64 ") %s %03" PRIX32 "#", t_us / 1000000u,
-                        t_us % 1000000u, buses[b].iface, m->id);
+                /* candump: 3 hex digits for 11-bit ids, 8 for 29-bit ones. */
+                fprintf(log,
+                        m->id > 0x7FFu ? "(%" PRIu64 ".%06" PRIu64 ") %s %08" PRIX32 "#"
+                                       : "(%" PRIu64 ".%06" PRIu64 ") %s %03" PRIX32 "#",
+                        t_us / 1000000u, t_us % 1000000u, buses[b].iface, m->id);
                 for (unsigned j = 0; j < m->length; j++) {
                     fprintf(log, "%02X", f[j]);
                 }

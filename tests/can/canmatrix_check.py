@@ -38,12 +38,14 @@ def main(argv):
         if len(cm.frames) != len(ours.messages):
             errors.append("%s: canmatrix sees %d frames, we %d" % (path, len(cm.frames), len(ours.messages)))
         for m in ours.messages:
-            f = cm.frame_by_id(canmatrix.ArbitrationId(m.frame_id))
+            f = cm.frame_by_id(canmatrix.ArbitrationId(m.frame_id, extended=m.extended))
             if f is None:
                 errors.append("%s: canmatrix has no frame 0x%X" % (path, m.frame_id))
                 continue
-            want = (m.name, m.length, [m.sender], dbcgen.msg_attr(ours, m, "GenMsgCycleTime") or 0)
-            got = (f.name, f.size, list(f.transmitters), int(f.cycle_time or 0))
+            want = (m.name, m.length, [m.sender], dbcgen.msg_attr(ours, m, "GenMsgCycleTime") or 0,
+                    m.extended)
+            got = (f.name, f.size, list(f.transmitters), int(f.cycle_time or 0),
+                   bool(f.arbitration_id.extended))
             if want != got:
                 errors.append("%s %s: canmatrix %r, ours %r" % (path, m.name, got, want))
             cs = {s.name: s for s in f.signals}
@@ -77,7 +79,7 @@ def main(argv):
     cursor = {}
     n_vals = 0
     for iface, fid, data in frames:
-        f = cms[iface].frame_by_id(canmatrix.ArbitrationId(int(fid, 16)))
+        f = cms[iface].frame_by_id(canmatrix.ArbitrationId(int(fid, 16), extended=len(fid) == 8))
         decoded = f.decode(bytearray(data))
         per = expect[(iface, fid)]
         k = cursor.get((iface, fid), 0)

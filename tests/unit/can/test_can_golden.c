@@ -158,6 +158,30 @@ static void test_scaled(void **state)
     assert_true(pssm_can_gold_scaled_s_v_is_in_range(31));
 }
 
+static void test_extended_id(void **state)
+{
+    (void)state;
+    /* w -2 = 0xFFFE little endian: FE FF; x 0x81. */
+    struct pssm_can_gold_ext_t m = {0};
+    uint8_t f[8];
+    m.w = -2;
+    m.x = 0x81;
+    assert_int_equal(PSSM_CAN_GOLD_EXT_FRAME_ID, 0x18FF0001u);
+    assert_int_equal(PSSM_CAN_GOLD_EXT_IS_EXTENDED, 1);
+    assert_int_equal(pssm_can_gold_ext_pack(f, &m, sizeof(f)), 3);
+    ASSERT_BYTES(f, 0xFE, 0xFF, 0x81);
+    /* A field at its C type's limits: every value is in range. */
+    assert_true(pssm_can_gold_ext_w_is_in_range(INT16_MIN));
+    assert_true(pssm_can_gold_ext_w_is_in_range(INT16_MAX));
+    /* The receiver's filter is an extended one. */
+    assert_int_equal(PSSM_CAN_GOLDEN_RX_FILTER_COUNT, 4);
+    const hal_can_filter_t *flt = &pssm_can_golden_rx_filters[3];
+    assert_int_equal(flt->id, 0x18FF0001u);
+    assert_int_equal(flt->mask, HAL_CAN_EXT_ID_MASK);
+    assert_int_equal(flt->flags, HAL_CAN_FLAG_EXT);
+    assert_int_equal(pssm_can_golden_rx_msgs[PSSM_CAN_GOLDEN_RX_ROW_GOLD_EXT].extended, 1);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -167,6 +191,7 @@ int main(void)
         cmocka_unit_test(test_motorola),
         cmocka_unit_test(test_motorola_three_bytes),
         cmocka_unit_test(test_scaled),
+        cmocka_unit_test(test_extended_id),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
