@@ -11,6 +11,9 @@ Python 3 standard library only.  Usage:
   dbcgen.py markdown A.dbc ...                  message/signal tables (stdout)
   dbcgen.py busload [--limit PCT] A.dbc ...     bus-load report (stdout); exit 1
                                                 when a bus exceeds PCT (40)
+  dbcgen.py decode LOG iface=A.dbc ...          decode a candump log to CSV
+                                                (independent of the C code; E2E
+                                                CRC checked)
 
 <db> is the DBC file stem without a leading "pssm_" (pssm_engine_io.dbc ->
 engine_io).  Every error is reported as "file:line: error: text" and makes the
@@ -1198,11 +1201,103 @@ def busload_report(dbs, limit=40.0):
 
 
 # ---------------------------------------------------------------------------
+# candump log decoder (pure Python, independent of the generated C)
+# ---------------------------------------------------------------------------
+
+
+def extract_raw(sig, data):
+    """Raw value of SIG from frame bytes DATA, bit by bit from the DBC rule."""
+    bits = sig.bit_positions()  # Intel: LSB first; Motorola: MSB first
+    if sig.little_endian:
+        order = bits
+    else:
+        order = list(reversed(bits))
+    v = 0
+    for i, pos in enumerate(order):
+        if data[pos // 8] >> (pos % 8) & 1:
+            v |= 1 << i
+    if sig.signed and v >> (sig.length - 1) & 1:
+        v -= 1 << sig.length
+    return v
+
+
+def e2e_crc(data, data_id):
+    crc = 0xFF
+    for b in [data_id & 0xFF, data_id >> 8] + list(data[1:]):
+        crc ^= b
+        for _ in range(8):
+            crc = ((crc << 1) ^ 0x1D) & 0xFF if crc & 0x80 else (crc << 1) & 0xFF
+    return crc ^ 0xFF
+
+
+def decode_log(lines, buses, out):
+    """Decode candump lines "(t) iface id#data" with BUSES {iface: Database};
+    write CSV rows time_s,iface,message,signal,raw,physical,check where check
+    is ok / crc_error / wrong_length / unknown_id.  Returns the row count."""
+    rows = 0
+    out.write("time_s,iface,message,signal,raw,physical,check\n")
+    for lineno, line in enumerate(lines, 1):
+        line = line.strip()
+        if not line:
+            continue
+        m = re.match(r"^\((\d+\.\d+)\)\s+(\S+)\s+([0-9A-Fa-f]+)#([0-9A-Fa-f]*)$", line)
+        if not m:
+            raise DbcError("log:%d: error: not a candump line: %s" % (lineno, line))
+        t, iface, fid_hex, hexdata = m.groups()
+        if iface not in buses:
+            continue
+        db = buses[iface]
+        fid = int(fid_hex, 16)
+        ext = len(fid_hex) == 8
+        msg = None
+        for cand in db.messages:
+            if cand.frame_id == fid and cand.extended == ext:
+                msg = cand
+        data = bytes.fromhex(hexdata)
+        if msg is None:
+            out.write("%s,%s,0x%X,,,,unknown_id\n" % (t, iface, fid))
+            rows += 1
+            continue
+        if len(data) != msg.length:
+            out.write("%s,%s,%s,,,,wrong_length\n" % (t, iface, msg.name))
+            rows += 1
+            continue
+        check = "ok"
+        if msg_attr(db, msg, "PssmE2E"):
+            if data[0] != e2e_crc(data, msg_attr(db, msg, "PssmE2EDataId")):
+                check = "crc_error"
+        for sg in msg.signals:
+            raw = extract_raw(sg, data)
+            phys = raw * sg.factor + sg.offset
+            out.write("%s,%s,%s,%s,%d,%.17g,%s\n" % (t, iface, msg.name, sg.name, raw, float(phys), check))
+            rows += 1
+    return rows
+
+
+# ---------------------------------------------------------------------------
 # Main
 # ---------------------------------------------------------------------------
 
 
 def main(argv):
+    if len(argv) >= 2 and argv[1] == "decode":
+        # dbcgen.py decode LOG iface=file.dbc ...   (CSV on stdout)
+        if len(argv) < 4 or any("=" not in a for a in argv[3:]):
+            sys.stderr.write("usage: dbcgen.py decode LOG iface=file.dbc ...\n")
+            return 2
+        try:
+            pairs = [a.split("=", 1) for a in argv[3:]]
+            dbs = load([p for _, p in pairs])
+            buses = {iface: db for (iface, _), db in zip(pairs, dbs)}
+            with open(argv[2], encoding="ascii", errors="replace") as f:
+                decode_log(f, buses, sys.stdout)
+        except OSError as e:
+            sys.stderr.write("%s: error: %s\n" % (argv[2], e.strerror))
+            return 2
+        except DbcError as e:
+            sys.stderr.write(str(e) + "\n")
+            return 2
+        return 0
     if len(argv) < 2 or argv[1] not in ("gen", "check", "markdown", "busload"):
         sys.stderr.write(__doc__)
         return 2

@@ -4,4 +4,5 @@ $(eval $(call program,can_test_logdemo,tests/can/can_logdemo.c,pssm_can_testtab_
 $(call objs,tests/can/can_logdemo.c): EXTRA_CFLAGS := -I$(O)/gen/test
 
 SCRIPT_TESTS += tests/can/test_can_dbcgen_reject.sh tests/can/test_can_busload.sh \
-                tests/can/test_can_docs_current.sh tests/can/test_canmatrix.sh tests/can/test_can_abi.sh
+                tests/can/test_can_docs_current.sh tests/can/test_canmatrix.sh tests/can/test_can_abi.sh \
+                tests/can/test_can_decode.sh
