@@ -143,7 +143,7 @@ static pssm_e2e_status_t reject(pssm_e2e_rx_msg_t *st, pssm_e2e_status_t status)
     return status;
 }
 
-static pssm_e2e_status_t check_counter(pssm_e2e_rx_msg_t *st, uint8_t counter)
+static pssm_e2e_status_t check_counter(pssm_e2e_rx_msg_t *st, uint8_t counter, bool event)
 {
     if (counter >= PSSM_E2E_COUNTER_MODULO) {
         st->bad_counter++;
@@ -170,6 +170,11 @@ static pssm_e2e_status_t check_counter(pssm_e2e_rx_msg_t *st, uint8_t counter)
     }
     st->skip_events++;
     st->lost_frames += delta - 1u;
+    if (event) {
+        /* An event message carries a command, not a sample: the next one
+         * after a loss must still act.  Counted, flagged, used. */
+        return accept(st, PSSM_E2E_OK_SOME_LOST);
+    }
     return reject(st, PSSM_E2E_ERR_SKIPPED);
 }
 
@@ -201,7 +206,7 @@ pssm_e2e_status_t pssm_e2e_rx_frame(pssm_e2e_rx_t *rx, uint32_t id, bool extende
         st->crc_errors++;
         return reject(st, PSSM_E2E_ERR_CRC);
     }
-    return check_counter(st, (uint8_t)(data[1] & 0x0Fu));
+    return check_counter(st, (uint8_t)(data[1] & 0x0Fu), info->rate_div == 0u);
 }
 
 bool pssm_e2e_rx_valid(const pssm_e2e_rx_t *rx, int index)
@@ -219,6 +224,12 @@ const pssm_e2e_rx_msg_t *pssm_e2e_rx_state(const pssm_e2e_rx_t *rx, int index)
     return &rx->msgs[index];
 }
 
+bool pssm_e2e_status_usable(pssm_e2e_status_t status)
+{
+    return (status == PSSM_E2E_OK) || (status == PSSM_E2E_INITIAL) ||
+           (status == PSSM_E2E_OK_SOME_LOST);
+}
+
 const char *pssm_e2e_status_name(pssm_e2e_status_t status)
 {
     switch (status) {
@@ -226,6 +237,8 @@ const char *pssm_e2e_status_name(pssm_e2e_status_t status)
         return "ok";
     case PSSM_E2E_INITIAL:
         return "initial";
+    case PSSM_E2E_OK_SOME_LOST:
+        return "ok_some_lost";
     case PSSM_E2E_NO_DATA:
         return "no_data";
     case PSSM_E2E_ERR_CRC:

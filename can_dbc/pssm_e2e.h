@@ -15,7 +15,9 @@
  * pssm_e2e_rx_valid() is true.  Classes: CRC error, repeated counter, skipped
  * counter (frames lost), bad counter (15), wrong length, unknown id, stale
  * (no valid frame for rx_timeout_frames minor frames).  A repeated or skipped
- * frame is not used; the next in-sequence frame is valid again.  After a
+ * frame of a cyclic message is not used; the next in-sequence frame is
+ * valid again.  An event message (rate_div 0) after a counter jump is used
+ * (OK_SOME_LOST, the loss counted): it is a command, the next one must act.  After a
  * timeout the first frame with a counter different from the last accepted
  * one is accepted (INITIAL); a sender stuck on one frame stays invalid.
  *
@@ -40,6 +42,7 @@
 typedef enum {
     PSSM_E2E_OK = 0,         /* in sequence (or unprotected message), data valid */
     PSSM_E2E_INITIAL,        /* first frame after init or stale: accepted, data valid */
+    PSSM_E2E_OK_SOME_LOST,   /* event message after lost frames: counted, data valid */
     PSSM_E2E_NO_DATA,        /* nothing received yet */
     PSSM_E2E_ERR_CRC,        /* CRC mismatch: frame dropped */
     PSSM_E2E_ERR_REPEATED,   /* same counter as the last accepted frame: dropped */
@@ -101,7 +104,7 @@ int pssm_e2e_rx_init(pssm_e2e_rx_t *rx, const pssm_can_msg_info_t *table, size_t
  * ones past their timeout stale (invalid). */
 void pssm_e2e_rx_tick(pssm_e2e_rx_t *rx);
 /* Classify one received frame; *INDEX (may be NULL) gets its table row or -1.
- * The frame's data may be unpacked only when the result is OK or INITIAL. */
+ * The frame's data may be unpacked only when pssm_e2e_status_usable(). */
 pssm_e2e_status_t pssm_e2e_rx_frame(pssm_e2e_rx_t *rx, uint32_t id, bool extended,
                                     const uint8_t *data, uint8_t dlc, int *index);
 /* Row of receive message ID, or -1. */
@@ -110,6 +113,8 @@ int pssm_e2e_rx_find(const pssm_e2e_rx_t *rx, uint32_t id, bool extended);
 bool pssm_e2e_rx_valid(const pssm_e2e_rx_t *rx, int index);
 /* State of row INDEX, or NULL. */
 const pssm_e2e_rx_msg_t *pssm_e2e_rx_state(const pssm_e2e_rx_t *rx, int index);
+/* True for OK, INITIAL and OK_SOME_LOST: the frame's data may be used. */
+bool pssm_e2e_status_usable(pssm_e2e_status_t status);
 /* Name of a status, for logs. */
 const char *pssm_e2e_status_name(pssm_e2e_status_t status);
 

@@ -297,6 +297,44 @@ static void test_rx_repeat_does_not_refresh(void **state)
     assert_int_equal(speeds()->stale_events, 1);
 }
 
+static pssm_e2e_status_t feed_quickstart(uint8_t ctr)
+{
+    uint8_t f[8];
+    struct pssm_can_sim_quickstart_t m;
+    pssm_can_sim_quickstart_init(&m);
+    m.qs_wf_kgps = pssm_can_sim_quickstart_qs_wf_kgps_encode(0.35);
+    m.e2e_counter = ctr;
+    assert_int_equal(pssm_can_sim_quickstart_pack(f, &m, 8), 8);
+    f[0] = ref_e2e_crc(f, 8, PSSM_CAN_SIM_QUICKSTART_E2E_DATA_ID);
+    return pssm_e2e_rx_frame(&rx, PSSM_CAN_SIM_QUICKSTART_FRAME_ID, false, f, 8, NULL);
+}
+
+static void test_rx_event_message(void **state)
+{
+    (void)state;
+    /* SIM_QUICKSTART is an event message: no timeout, and a command after a
+     * lost one still acts (counted); a repeat is still dropped. */
+    const int row = PSSM_CAN_ENGINE_IO_DECU_ROW_SIM_QUICKSTART;
+    const pssm_e2e_rx_msg_t *qs = pssm_e2e_rx_state(&rx, row);
+    assert_int_equal(feed_quickstart(0), PSSM_E2E_INITIAL);
+    for (int k = 0; k < 5000; k++) {
+        pssm_e2e_rx_tick(&rx);
+    }
+    assert_int_equal(qs->stale_events, 0);
+    assert_true(pssm_e2e_rx_valid(&rx, row));
+    assert_int_equal(feed_quickstart(1), PSSM_E2E_OK);
+    assert_int_equal(feed_quickstart(4), PSSM_E2E_OK_SOME_LOST);
+    assert_true(pssm_e2e_status_usable(PSSM_E2E_OK_SOME_LOST));
+    assert_true(pssm_e2e_rx_valid(&rx, row));
+    assert_int_equal(qs->lost_frames, 2);
+    assert_int_equal(qs->skip_events, 1);
+    assert_int_equal(feed_quickstart(4), PSSM_E2E_ERR_REPEATED);
+    assert_false(pssm_e2e_rx_valid(&rx, row));
+    assert_false(pssm_e2e_status_usable(PSSM_E2E_ERR_REPEATED));
+    assert_false(pssm_e2e_status_usable(PSSM_E2E_ERR_SKIPPED));
+    assert_true(pssm_e2e_status_usable(PSSM_E2E_INITIAL));
+}
+
 static void test_rx_data_id_folded(void **state)
 {
     (void)state;
@@ -359,6 +397,7 @@ int main(void)
         cmocka_unit_test_setup(test_rx_unknown_id, setup_decu),
         cmocka_unit_test_setup(test_rx_stale, setup_decu),
         cmocka_unit_test_setup(test_rx_repeat_does_not_refresh, setup_decu),
+        cmocka_unit_test_setup(test_rx_event_message, setup_decu),
         cmocka_unit_test(test_rx_data_id_folded),
         cmocka_unit_test_setup(test_rx_bad_arguments, setup_decu),
     };
