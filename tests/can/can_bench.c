@@ -24,7 +24,7 @@ int main(void)
 {
     static pssm_e2e_rx_t rx;
     static pssm_e2e_rx_msg_t st[PSSM_CAN_ENGINE_IO_RIG_MSG_COUNT];
-    const unsigned reps = 20000u;
+    const unsigned batch_reps = 4000u; /* 5 batches */
     double total_ns = 0.0;
     unsigned n_msgs = 0;
 
@@ -32,7 +32,7 @@ int main(void)
     printf("Per frame, best of 5 batches of %u (shared VM: the minimum filters host stalls): "
            "encode all signals + pack + E2E protect, then E2E classify + unpack + decode all "
            "signals.\n\n",
-           reps / 5u);
+           batch_reps);
     printf("| message | signals | E2E | ns per frame (tx + rx) |\n| --- | --- | --- | --- |\n");
     for (size_t i = 0; i < pssm_can_test_engine_io_msg_count; i++) {
         const pssm_can_test_msg_t *m = &pssm_can_test_engine_io_msgs[i];
@@ -57,7 +57,7 @@ int main(void)
         double best = 1e30;
         for (unsigned batch = 0; batch < 5u; batch++) {
             double t0 = now_s();
-            for (unsigned r = 0; r < reps / 5u; r++) {
+            for (unsigned r = 0; r < batch_reps; r++) {
                 uint8_t f[8];
                 m->init(obj);
                 for (size_t s = 0; s < m->n_sigs; s++) {
@@ -77,7 +77,7 @@ int main(void)
                     }
                 }
             }
-            double ns_b = (now_s() - t0) * 1e9 / (reps / 5u);
+            double ns_b = (now_s() - t0) * 1e9 / (batch_reps);
             if (ns_b < best) {
                 best = ns_b;
             }

@@ -92,10 +92,9 @@ int main(int argc, char **argv)
                     return 1;
                 }
                 /* candump: 3 hex digits for 11-bit ids, 8 for 29-bit ones. */
-                fprintf(log,
-                        m->id > 0x7FFu ? "(%" PRIu64 ".%06" PRIu64 ") %s %08" PRIX32 "#"
-                                       : "(%" PRIu64 ".%06" PRIu64 ") %s %03" PRIX32 "#",
-                        t_us / 1000000u, t_us % 1000000u, buses[b].iface, m->id);
+                const int id_width = (m->id > 0x7FFu) ? 8 : 3;
+                fprintf(log, "(%" PRIu64 ".%06" PRIu64 ") %s %0*" PRIX32 "#", t_us / 1000000u,
+                        t_us % 1000000u, buses[b].iface, id_width, m->id);
                 for (unsigned j = 0; j < m->length; j++) {
                     fprintf(log, "%02X", f[j]);
                 }
@@ -103,8 +102,8 @@ int main(int argc, char **argv)
                 for (size_t s = 0; s < m->n_sigs; s++) {
                     const pssm_can_test_sig_t *sg = &m->sigs[s];
                     int64_t raw = sg->get(back);
-                    fprintf(val, "%s %03" PRIX32 " %s %s %" PRId64 " %.17g\n", buses[b].iface,
-                            m->id, m->name, sg->name, raw, sg->decode(raw));
+                    fprintf(val, "%s %0*" PRIX32 " %s %s %" PRId64 " %.17g\n", buses[b].iface,
+                            id_width, m->id, m->name, sg->name, raw, sg->decode(raw));
                 }
                 t_us += 1000000u / 140u;
                 frames++;

@@ -10,6 +10,10 @@
 
 #include <cmocka.h>
 
+#ifndef PSSM_CAN_DBC_DIR
+#define PSSM_CAN_DBC_DIR "can_dbc" /* the build passes the absolute path */
+#endif
+
 #include "pssm_can_aircraft.h"
 #include "pssm_can_engine_io.h"
 
