@@ -34,4 +34,3 @@ $(eval $(call unit_test,test_can_codec_fw,tests/unit/can/test_can_codec_fw.c,pss
 $(call objs,tests/unit/can/test_can_codec.c tests/unit/can/test_can_codec_fw.c): EXTRA_CFLAGS := $(CAN_TEST_CFLAGS)
 
 $(eval $(call unit_test,test_can_nodes,tests/unit/can/test_can_nodes.c,pssm_can_rig))
-$(call objs,tests/unit/can/test_can_nodes.c): EXTRA_CFLAGS := -DPSSM_CAN_DBC_DIR='"$(CURDIR)/can_dbc"'

@@ -6,13 +6,10 @@
 #include <stddef.h>
 #include <stdint.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include <cmocka.h>
-
-#ifndef PSSM_CAN_DBC_DIR
-#define PSSM_CAN_DBC_DIR "can_dbc" /* the build passes the absolute path */
-#endif
 
 #include "pssm_can_aircraft.h"
 #include "pssm_can_engine_io.h"
@@ -258,11 +255,14 @@ static void test_bus_load(void **state)
     assert_true(peak <= 40.0);
 }
 
-/* FNV-1a 32 of (name, NUL, bytes) per file, files in name order. */
-static uint32_t fnv_file(uint32_t h, const char *dir, const char *name)
+/* FNV-1a 32 of (name, NUL, bytes) per file, files in name order.  The DBC
+ * files are found under $PSSM_ROOT (set by the test runner) or the working
+ * directory. */
+static uint32_t fnv_file(uint32_t h, const char *name)
 {
     char path[1024];
-    snprintf(path, sizeof(path), "%s/%s", dir, name);
+    const char *root = getenv("PSSM_ROOT");
+    snprintf(path, sizeof(path), "%s/can_dbc/%s", root ? root : ".", name);
     FILE *f = fopen(path, "rb");
     assert_non_null(f);
     for (const char *p = name;; p++) {
@@ -283,8 +283,8 @@ static void test_dbc_hash(void **state)
 {
     (void)state;
     uint32_t h = 2166136261u;
-    h = fnv_file(h, PSSM_CAN_DBC_DIR, "pssm_aircraft.dbc");
-    h = fnv_file(h, PSSM_CAN_DBC_DIR, "pssm_engine_io.dbc");
+    h = fnv_file(h, "pssm_aircraft.dbc");
+    h = fnv_file(h, "pssm_engine_io.dbc");
     assert_int_equal(h, PSSM_CAN_DBC_HASH);
     assert_int_not_equal(PSSM_CAN_ENGINE_IO_DBC_HASH, PSSM_CAN_AIRCRAFT_DBC_HASH);
 }
