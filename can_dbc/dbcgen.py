@@ -524,8 +524,9 @@ def validate(db):
             snames[s.name] = s.line
             if not RE_SIG_NAME.match(s.name):
                 err(s.line, "%s: signal name must be lower_case (a-z, 0-9, _) with its unit" % where)
-            if not 1 <= s.length <= 64:
-                err(s.line, "%s: length %d not in 1..64" % (where, s.length))
+            if not 1 <= s.length <= 32:
+                err(s.line, "%s: length %d not in 1..32 (wider signals are not supported)"
+                    % (where, s.length))
                 continue
             if s.signed and s.length < 2:
                 err(s.line, "%s: a signed signal needs at least 2 bits" % where)
