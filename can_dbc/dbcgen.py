@@ -11,6 +11,9 @@ Python 3 standard library only.  Usage:
   dbcgen.py markdown A.dbc ...                  message/signal tables (stdout)
   dbcgen.py busload [--limit PCT] A.dbc ...     bus-load report (stdout); exit 1
                                                 when a bus exceeds PCT (40)
+  dbcgen.py decode LOG iface=A.dbc ...          decode a candump log to CSV
+                                                (independent of the C code; E2E
+                                                CRC checked)
 
 <db> is the DBC file stem without a leading "pssm_" (pssm_engine_io.dbc ->
 engine_io).  Every error is reported as "file:line: error: text" and makes the
@@ -158,6 +161,8 @@ RE_SG = re.compile(
     r"\"([^\"]*)\"\s*(.*)$"
 )
 RE_IDENT = re.compile(r"^[A-Za-z_][A-Za-z0-9_]*$")
+RE_MSG_NAME = re.compile(r"^[A-Z][A-Z0-9_]*$")
+RE_SIG_NAME = re.compile(r"^[a-z][a-z0-9_]*$")
 
 
 def tokenize(text):
@@ -295,7 +300,11 @@ def parse_dbc(path):
             sg.minimum = Fraction(m.group(9))
             sg.maximum = Fraction(m.group(10))
             sg.unit = m.group(11)
-            sg.receivers = [r for r in re.split(r"[\s,]+", m.group(12).strip()) if r]
+            rtext = m.group(12).strip()
+            if re.search(r"[^\s,]\s+[^\s,]", rtext):
+                err(lineno, "signal '%s': receivers must be separated by commas (%s)"
+                    % (sg.name, rtext))
+            sg.receivers = [r.strip() for r in rtext.split(",") if r.strip()]
             msg.signals.append(sg)
             continue
         if kw in STATEMENT_KEYWORDS:
@@ -467,8 +476,8 @@ def validate(db):
     ids = {}
     e2e_ids = {}
     for m in db.messages:
-        if not RE_IDENT.match(m.name):
-            err(m.line, "bad message name '%s'" % m.name)
+        if not RE_MSG_NAME.match(m.name):
+            err(m.line, "message name '%s' must be UPPER_CASE (A-Z, 0-9, _)" % m.name)
         if m.name in names:
             err(m.line, "message name %s already used at line %d" % (m.name, names[m.name]))
         names[m.name] = m.line
@@ -513,10 +522,11 @@ def validate(db):
             if s.name in snames:
                 err(s.line, "%s: duplicate signal name" % where)
             snames[s.name] = s.line
-            if not RE_IDENT.match(s.name):
-                err(s.line, "%s: bad name" % where)
-            if not 1 <= s.length <= 64:
-                err(s.line, "%s: length %d not in 1..64" % (where, s.length))
+            if not RE_SIG_NAME.match(s.name):
+                err(s.line, "%s: signal name must be lower_case (a-z, 0-9, _) with its unit" % where)
+            if not 1 <= s.length <= 32:
+                err(s.line, "%s: length %d not in 1..32 (wider signals are not supported)"
+                    % (where, s.length))
                 continue
             if s.signed and s.length < 2:
                 err(s.line, "%s: a signed signal needs at least 2 bits" % where)
@@ -752,6 +762,11 @@ def emit_common(dbs):
     out.append("#ifdef PSSM_CAN_REAL_FLOAT\ntypedef float pssm_can_real_t;\n"
                "#define PSSM_CAN_R(x) x##f\n#else\ntypedef double pssm_can_real_t;\n"
                "#define PSSM_CAN_R(x) x\n#endif\n\n")
+    out.append("/* The float build names its _encode/_decode functions with a suffix\n"
+               " * _f32 (static inline wrappers in the headers keep the documented\n"
+               " * names), so an object compiled for one real type cannot link against\n"
+               " * the other library: a mismatch is a link error, never silently wrong\n"
+               " * values. */\n\n")
     out.append("/* Error returned (negated) by _pack/_unpack: bad argument or buffer too short. */\n")
     out.append("#define PSSM_CAN_EINVAL 22\n\n")
     out.append("#define PSSM_CAN_MINOR_FRAME_HZ %du /* minor frame 1/140 s */\n" % MINOR_FRAME_HZ)
@@ -777,8 +792,12 @@ def emit_common(dbs):
                "    uint16_t phase;             /* minor frame within rate_div */\n"
                "    uint16_t rx_timeout_frames; /* stale after this many frames, 0 = no timeout */\n"
                "    uint16_t e2e_data_id;       /* E2E data id folded into the CRC */\n"
+               "    uint16_t cycle_time_ms;     /* GenMsgCycleTime (event: minimum interval) */\n"
                "    const char *name;           /* DBC message name */\n"
                "} pssm_can_msg_info_t;\n\n")
+    out.append("/* True when a cyclic message M is due in minor frame FRAME. */\n"
+               "static inline bool pssm_can_msg_due(const pssm_can_msg_info_t *m, uint32_t frame)\n"
+               "{\n    return (m != NULL) && (m->rate_div != 0u) && ((frame % m->rate_div) == m->phase);\n}\n\n")
     out.append("#endif /* PSSM_CAN_COMMON_H */\n")
     return "".join(out)
 
@@ -851,10 +870,24 @@ def emit_header(db, dbs):
         out.append("int pssm_can_%s_init(struct pssm_can_%s_t *msg_p);\n" % (n, n))
         for s in m.signals:
             t = s.ctype()
-            out.append("%s pssm_can_%s_%s_encode(pssm_can_real_t value);\n" % (t, n, s.name))
-            out.append("pssm_can_real_t pssm_can_%s_%s_decode(%s value);\n" % (n, s.name, t))
             out.append("bool pssm_can_%s_%s_is_in_range(%s value);\n" % (n, s.name, t))
-        out.append("\n")
+        out.append("#ifdef PSSM_CAN_REAL_FLOAT\n")
+        for s in m.signals:
+            t = s.ctype()
+            f = "pssm_can_%s_%s" % (n, s.name)
+            out.append("%s %s_encode_f32(pssm_can_real_t value);\n" % (t, f))
+            out.append("pssm_can_real_t %s_decode_f32(%s value);\n" % (f, t))
+            out.append("static inline %s %s_encode(pssm_can_real_t value)\n{\n"
+                       "    return %s_encode_f32(value);\n}\n" % (t, f, f))
+            out.append("static inline pssm_can_real_t %s_decode(%s value)\n{\n"
+                       "    return %s_decode_f32(value);\n}\n" % (f, t, f))
+        out.append("#else\n")
+        for s in m.signals:
+            t = s.ctype()
+            f = "pssm_can_%s_%s" % (n, s.name)
+            out.append("%s %s_encode(pssm_can_real_t value);\n" % (t, f))
+            out.append("pssm_can_real_t %s_decode(%s value);\n" % (f, t))
+        out.append("#endif\n\n")
     # Node tables.
     out.append("/* Per-node message tables and acceptance filters. */\n")
     for nd in db.nodes:
@@ -862,6 +895,9 @@ def emit_header(db, dbs):
         rows = node_rows(db, nd)
         nrx = len([r for r in rows if r[1] == "RX"])
         out.append("#define PSSM_CAN_%s_%s_MSG_COUNT (%du)\n" % (up, nd.upper(), len(rows)))
+        for k, (m, d) in enumerate(rows):
+            out.append("#define PSSM_CAN_%s_%s_ROW_%s (%du) /* %s */\n"
+                       % (up, nd.upper(), m.name.upper(), k, d))
         out.append("extern const pssm_can_msg_info_t pssm_can_%s_%s_msgs[%d];\n"
                    % (db.stem, ln, max(len(rows), 1)))
         out.append("#define PSSM_CAN_%s_%s_FILTER_COUNT (%du)\n" % (up, nd.upper(), nrx))
@@ -962,7 +998,8 @@ def emit_source(db, real_float):
         for s in m.signals:
             t = s.ctype()
             flo, fhi = s.field_range()
-            out.append("%s pssm_can_%s_%s_encode(pssm_can_real_t value)\n{\n" % (t, n, s.name))
+            sfx = "_f32" if real_float else ""
+            out.append("%s pssm_can_%s_%s_encode%s(pssm_can_real_t value)\n{\n" % (t, n, s.name, sfx))
             out.append("    pssm_can_real_t raw = (value - %s) / %s;\n\n" % (c_real(s.offset), c_real(s.factor)))
             out.append("    /* Saturate to the field (NaN -> field minimum), round to nearest. */\n")
             out.append("    if (!(raw > %s)) {\n        return %s;\n    }\n" % (c_real(Fraction(flo)), c_int(flo, s)))
@@ -972,7 +1009,7 @@ def emit_source(db, real_float):
                            "(raw - PSSM_CAN_R(0.5)));\n}\n\n" % t)
             else:
                 out.append("    return (%s)(raw + PSSM_CAN_R(0.5));\n}\n\n" % t)
-            out.append("pssm_can_real_t pssm_can_%s_%s_decode(%s value)\n{\n" % (n, s.name, t))
+            out.append("pssm_can_real_t pssm_can_%s_%s_decode%s(%s value)\n{\n" % (n, s.name, sfx, t))
             out.append("    return ((pssm_can_real_t)value * %s) + %s;\n}\n\n" % (c_real(s.factor), c_real(s.offset)))
             out.append("bool pssm_can_%s_%s_is_in_range(%s value)\n{\n" % (n, s.name, t))
             rlo, rhi = s.raw_range()
@@ -999,11 +1036,11 @@ def emit_source(db, real_float):
             e2e = 1 if msg_attr(db, m, "PssmE2E") else 0
             out.append("    {PSSM_CAN_%s_FRAME_ID, PSSM_CAN_%s_LENGTH, PSSM_CAN_DIR_%s, %d, %d, "
                        "PSSM_CAN_%s_RATE_DIV, PSSM_CAN_%s_PHASE, PSSM_CAN_%s_RX_TIMEOUT_FRAMES, "
-                       "%du, PSSM_CAN_%s_NAME},\n"
+                       "%du, PSSM_CAN_%s_CYCLE_TIME_MS, PSSM_CAN_%s_NAME},\n"
                        % (U, U, d, 1 if m.extended else 0, e2e, U, U, U,
-                          msg_attr(db, m, "PssmE2EDataId") if e2e else 0, U))
+                          msg_attr(db, m, "PssmE2EDataId") if e2e else 0, U, U))
         if not rows:
-            out.append("    {0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, NULL},\n")
+            out.append("    {0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, NULL},\n")
         out.append("};\n\n")
         rx = [m for m, d in rows if d == "RX"]
         out.append("const hal_can_filter_t pssm_can_%s_%s_filters[%d] = {\n"
@@ -1062,8 +1099,9 @@ def emit_testtab(db, real_float):
     for m in db.messages:
         n = lname(m)
         out.append("    {\"%s\", PSSM_CAN_%s_FRAME_ID, PSSM_CAN_%s_LENGTH, sizeof(struct pssm_can_%s_t), "
-                   "PSSM_CAN_%s_E2E, pack_%s, unpack_%s, init_%s, sigs_%s, %du},\n"
-                   % (m.name, m.name.upper(), m.name.upper(), n, m.name.upper(), n, n, n, n, len(m.signals)))
+                   "PSSM_CAN_%s_E2E, %du, pack_%s, unpack_%s, init_%s, sigs_%s, %du},\n"
+                   % (m.name, m.name.upper(), m.name.upper(), n, m.name.upper(),
+                      msg_attr(db, m, "PssmE2EDataId") or 0, n, n, n, n, len(m.signals)))
     out.append("};\n\nconst size_t pssm_can_test_%s_msg_count = %du;\n" % (db.stem, len(db.messages)))
     return "".join(out)
 
@@ -1080,7 +1118,7 @@ def emit_testtab_header(dbs):
                "    double (*decode)(int64_t raw);\n    bool (*is_in_range)(int64_t raw);\n"
                "} pssm_can_test_sig_t;\n\n")
     out.append("typedef struct {\n    const char *name;\n    uint32_t id;\n    uint8_t length;\n"
-               "    size_t struct_size;\n    int e2e;\n"
+               "    size_t struct_size;\n    int e2e;\n    uint16_t e2e_data_id;\n"
                "    int (*pack)(uint8_t *dst, const void *msg, size_t size);\n"
                "    int (*unpack)(void *msg, const uint8_t *src, size_t size);\n"
                "    int (*init)(void *msg);\n    const pssm_can_test_sig_t *sigs;\n"
@@ -1164,11 +1202,103 @@ def busload_report(dbs, limit=40.0):
 
 
 # ---------------------------------------------------------------------------
+# candump log decoder (pure Python, independent of the generated C)
+# ---------------------------------------------------------------------------
+
+
+def extract_raw(sig, data):
+    """Raw value of SIG from frame bytes DATA, bit by bit from the DBC rule."""
+    bits = sig.bit_positions()  # Intel: LSB first; Motorola: MSB first
+    if sig.little_endian:
+        order = bits
+    else:
+        order = list(reversed(bits))
+    v = 0
+    for i, pos in enumerate(order):
+        if data[pos // 8] >> (pos % 8) & 1:
+            v |= 1 << i
+    if sig.signed and v >> (sig.length - 1) & 1:
+        v -= 1 << sig.length
+    return v
+
+
+def e2e_crc(data, data_id):
+    crc = 0xFF
+    for b in [data_id & 0xFF, data_id >> 8] + list(data[1:]):
+        crc ^= b
+        for _ in range(8):
+            crc = ((crc << 1) ^ 0x1D) & 0xFF if crc & 0x80 else (crc << 1) & 0xFF
+    return crc ^ 0xFF
+
+
+def decode_log(lines, buses, out):
+    """Decode candump lines "(t) iface id#data" with BUSES {iface: Database};
+    write CSV rows time_s,iface,message,signal,raw,physical,check where check
+    is ok / crc_error / wrong_length / unknown_id.  Returns the row count."""
+    rows = 0
+    out.write("time_s,iface,message,signal,raw,physical,check\n")
+    for lineno, line in enumerate(lines, 1):
+        line = line.strip()
+        if not line:
+            continue
+        m = re.match(r"^\((\d+\.\d+)\)\s+(\S+)\s+([0-9A-Fa-f]+)#([0-9A-Fa-f]*)$", line)
+        if not m:
+            raise DbcError("log:%d: error: not a candump line: %s" % (lineno, line))
+        t, iface, fid_hex, hexdata = m.groups()
+        if iface not in buses:
+            continue
+        db = buses[iface]
+        fid = int(fid_hex, 16)
+        ext = len(fid_hex) == 8
+        msg = None
+        for cand in db.messages:
+            if cand.frame_id == fid and cand.extended == ext:
+                msg = cand
+        data = bytes.fromhex(hexdata)
+        if msg is None:
+            out.write("%s,%s,0x%X,,,,unknown_id\n" % (t, iface, fid))
+            rows += 1
+            continue
+        if len(data) != msg.length:
+            out.write("%s,%s,%s,,,,wrong_length\n" % (t, iface, msg.name))
+            rows += 1
+            continue
+        check = "ok"
+        if msg_attr(db, msg, "PssmE2E"):
+            if data[0] != e2e_crc(data, msg_attr(db, msg, "PssmE2EDataId")):
+                check = "crc_error"
+        for sg in msg.signals:
+            raw = extract_raw(sg, data)
+            phys = raw * sg.factor + sg.offset
+            out.write("%s,%s,%s,%s,%d,%.17g,%s\n" % (t, iface, msg.name, sg.name, raw, float(phys), check))
+            rows += 1
+    return rows
+
+
+# ---------------------------------------------------------------------------
 # Main
 # ---------------------------------------------------------------------------
 
 
 def main(argv):
+    if len(argv) >= 2 and argv[1] == "decode":
+        # dbcgen.py decode LOG iface=file.dbc ...   (CSV on stdout)
+        if len(argv) < 4 or any("=" not in a for a in argv[3:]):
+            sys.stderr.write("usage: dbcgen.py decode LOG iface=file.dbc ...\n")
+            return 2
+        try:
+            pairs = [a.split("=", 1) for a in argv[3:]]
+            dbs = load([p for _, p in pairs])
+            buses = {iface: db for (iface, _), db in zip(pairs, dbs)}
+            with open(argv[2], encoding="ascii", errors="replace") as f:
+                decode_log(f, buses, sys.stdout)
+        except OSError as e:
+            sys.stderr.write("%s: error: %s\n" % (argv[2], e.strerror))
+            return 2
+        except DbcError as e:
+            sys.stderr.write(str(e) + "\n")
+            return 2
+        return 0
     if len(argv) < 2 or argv[1] not in ("gen", "check", "markdown", "busload"):
         sys.stderr.write(__doc__)
         return 2
@@ -1194,6 +1324,7 @@ def main(argv):
     try:
         dbs = load(paths)
         if mode == "gen":
+            dbs = sorted(dbs, key=lambda d: d.stem)
             if not out_dir:
                 sys.stderr.write("dbcgen: gen needs --out DIR\n")
                 return 2
