@@ -100,7 +100,7 @@ static void send_exec_stats(decu_app_t *app)
     struct pssm_can_decu_exec_stats_t s;
     (void)pssm_can_decu_exec_stats_init(&s);
     const uint16_t max13 = 8191u;
-    const uint64_t mn = (app->window.n == 0u) ? 0u : app->window.min_ns / 1000u;
+    const uint64_t mn = (app->window.n == 0u) ? 0u : (app->window.min_ns / 1000u);
     const uint64_t me = decu_timing_mean_ns(&app->window) / 1000u;
     const uint64_t mx = app->window.max_ns / 1000u;
     const uint64_t jt = app->window_jitter_max_ns / 1000u;
@@ -309,14 +309,6 @@ static void task_io_out(void *ctx, uint64_t k)
     pssm_e2e_rx_tick(&app->e2e_rx); /* ages inputs for the next frame */
 }
 
-static const decu_task_def_t k_schedule[] = {
-    {"io_in", task_io_in, 1u, 0u},
-    {"control", task_control, DECU_MAJOR_DIV, 0u},
-    {"hwsw", task_hwsw, 1u, 0u},
-    {"io_out", task_io_out, 1u, 0u},
-};
-#define K_SCHEDULE_LEN ((uint32_t)(sizeof k_schedule / sizeof k_schedule[0]))
-
 /* ------------------------------------------------------------------------ */
 /* Init and loops                                                            */
 
@@ -327,11 +319,18 @@ decu_app_status_t decu_app_init(decu_app_t *app, const decu_config_t *cfg)
     app->window.min_ns = UINT64_MAX;
     decu_log_set_level(cfg->log_level);
 
-    if ((cfg->engine_if[0] == '\0') || (cfg->engine_id < 1u) || (cfg->engine_id > 2u)) {
+    if ((strlen(cfg->engine_if) == 0u) || (cfg->engine_id < 1u) || (cfg->engine_id > 2u)) {
         decu_log(DECU_LOG_ERROR, "configuration: engine bus name and engine id 1|2 are required");
         return DECU_APP_E_CONFIG;
     }
-    const decu_exec_status_t es = decu_exec_init(&app->exec, k_schedule, K_SCHEDULE_LEN);
+    static const decu_task_def_t k_schedule[] = {
+        {"io_in", task_io_in, 1u, 0u},
+        {"control", task_control, DECU_MAJOR_DIV, 0u},
+        {"hwsw", task_hwsw, 1u, 0u},
+        {"io_out", task_io_out, 1u, 0u},
+    };
+    const uint32_t n_tasks = (uint32_t)(sizeof(k_schedule) / sizeof(k_schedule[0]));
+    const decu_exec_status_t es = decu_exec_init(&app->exec, k_schedule, n_tasks);
     if (es != DECU_EXEC_OK) {
         decu_log(DECU_LOG_ERROR, "schedule table rejected: %s", decu_exec_status_str(es));
         return DECU_APP_E_EXEC;
@@ -383,7 +382,8 @@ decu_app_status_t decu_app_init(decu_app_t *app, const decu_config_t *cfg)
 
 static void account_frame(decu_app_t *app, uint64_t exec_ns, uint64_t lateness_ns)
 {
-    app->last_exec_us = (uint32_t)((exec_ns / 1000u) > 0xFFFFFFFFu ? 0xFFFFFFFFu : exec_ns / 1000u);
+    const uint64_t exec_us = exec_ns / 1000u;
+    app->last_exec_us = (exec_us > 0xFFFFFFFFu) ? 0xFFFFFFFFu : (uint32_t)exec_us;
     if (exec_ns < app->window.min_ns) {
         app->window.min_ns = exec_ns;
     }
@@ -468,7 +468,10 @@ static int run_realtime(decu_app_t *app)
             return -1;
         }
         const uint64_t now = hal_time_mono_ns();
-        const uint64_t late = (now > release) ? (now - release) : 0u;
+        uint64_t late = 0u;
+        if (now > release) {
+            late = now - release;
+        }
         decu_exec_note_release(&app->exec, late);
         if (late >= period_ns) {
             /* Whole releases were missed: count them, do not run them late. */

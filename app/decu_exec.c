@@ -32,7 +32,7 @@ static void timing_add(decu_timing_t *t, uint64_t ns)
 
 uint64_t decu_timing_mean_ns(const decu_timing_t *t)
 {
-    return (t->n == 0u) ? 0u : t->sum_ns / t->n;
+    return (t->n == 0u) ? 0u : (t->sum_ns / t->n);
 }
 
 const char *decu_exec_status_str(decu_exec_status_t st)

@@ -7,7 +7,7 @@
 #include <unistd.h>
 
 static decu_log_level_t g_level = DECU_LOG_INFO;
-static char g_buf[512];
+#define DECU_LOG_BUF_LEN 512u
 
 static const char *const k_level_names[] = {"error", "warn", "info", "debug"};
 
@@ -23,7 +23,8 @@ decu_log_level_t decu_log_get_level(void)
 
 int decu_log_parse_level(const char *s, decu_log_level_t *level)
 {
-    for (unsigned i = 0u; i < (sizeof k_level_names / sizeof k_level_names[0]); i++) {
+    const unsigned n_levels = (unsigned)(sizeof(k_level_names) / sizeof(k_level_names[0]));
+    for (unsigned i = 0u; i < n_levels; i++) {
         if (strcmp(s, k_level_names[i]) == 0) {
             *level = (decu_log_level_t)i;
             return 0;
@@ -34,23 +35,24 @@ int decu_log_parse_level(const char *s, decu_log_level_t *level)
 
 void decu_log(decu_log_level_t level, const char *fmt, ...)
 {
+    static char g_buf[DECU_LOG_BUF_LEN]; /* static: no stack burst, no heap */
     if (level > g_level) {
         return;
     }
-    int n = snprintf(g_buf, sizeof g_buf, "decu: %s: ", k_level_names[level]);
+    int n = snprintf(g_buf, DECU_LOG_BUF_LEN, "decu: %s: ", k_level_names[level]);
     if (n < 0) {
         return;
     }
     size_t len = (size_t)n;
     va_list ap;
     va_start(ap, fmt);
-    int m = vsnprintf(g_buf + len, sizeof g_buf - len - 1u, fmt, ap);
+    int m = vsnprintf(&g_buf[len], (DECU_LOG_BUF_LEN - len) - 1u, fmt, ap);
     va_end(ap);
     if (m > 0) {
         len += (size_t)m;
     }
-    if (len > (sizeof g_buf - 2u)) {
-        len = sizeof g_buf - 2u;
+    if (len > (DECU_LOG_BUF_LEN - 2u)) {
+        len = DECU_LOG_BUF_LEN - 2u;
     }
     g_buf[len] = '\n';
     len++;
