@@ -161,6 +161,18 @@ static void on_sim_sync(decu_app_t *app, const hal_can_frame_t *f)
     app->sim_mode = s.sim_mode;
 }
 
+static void on_sim_control(decu_app_t *app, const hal_can_frame_t *f)
+{
+    struct pssm_can_sim_control_t c;
+    if (pssm_can_sim_control_unpack(&c, f->data, f->dlc) != 0) {
+        app->cnt.rx_rejected++;
+        return;
+    }
+    app->malf.decu_fail = c.malf_decu_fail != 0u;
+    app->malf.lane_a_fail = c.malf_lane_a_fail != 0u;
+    app->malf.lane_b_fail = c.malf_lane_b_fail != 0u;
+}
+
 static void on_eng_speeds(decu_app_t *app, const hal_can_frame_t *f)
 {
     struct pssm_can_eng_speeds_t s;
@@ -195,6 +207,9 @@ static void dispatch(decu_app_t *app, const hal_can_frame_t *f)
         break;
     case PSSM_CAN_ENG_SPEEDS_FRAME_ID:
         on_eng_speeds(app, f);
+        break;
+    case PSSM_CAN_SIM_CONTROL_FRAME_ID:
+        on_sim_control(app, f);
         break;
     default:
         break;
@@ -253,6 +268,7 @@ static void task_io_in(void *ctx, uint64_t k)
     (void)drain(app, false);
     const int row = pssm_e2e_rx_find(&app->e2e_rx, PSSM_CAN_ENG_SPEEDS_FRAME_ID, false);
     app->in.speeds_valid = pssm_e2e_rx_valid(&app->e2e_rx, row);
+    decu_acft_receive(&app->acft);
 }
 
 /* 70 Hz control laws.  Foundation content: a proportional HP-speed loop on a
@@ -307,6 +323,26 @@ static void task_io_out(void *ctx, uint64_t k)
         }
     }
     pssm_e2e_rx_tick(&app->e2e_rx); /* ages inputs for the next frame */
+
+    decu_acft_status_t st;
+    (void)memset(&st, 0, sizeof st);
+    st.decu_mode = app->have_sync || (app->cfg.clock_mode == DECU_CLOCK_REALTIME)
+                       ? PSSM_CAN_DECU1_STATUS_DECU_MODE_NORMAL_CHOICE
+                       : PSSM_CAN_DECU1_STATUS_DECU_MODE_INIT_CHOICE;
+    st.lane_a_ok = !app->malf.lane_a_fail && !app->malf.decu_fail;
+    st.lane_b_ok = !app->malf.lane_b_fail && !app->malf.decu_fail;
+    if (app->malf.decu_fail || (!st.lane_a_ok && !st.lane_b_ok)) {
+        st.decu_health = PSSM_CAN_DECU1_STATUS_DECU_HEALTH_FAILED_CHOICE;
+    } else if (!st.lane_a_ok || !st.lane_b_ok) {
+        st.decu_health = PSSM_CAN_DECU1_STATUS_DECU_HEALTH_DEGRADED_CHOICE;
+    } else {
+        st.decu_health = PSSM_CAN_DECU1_STATUS_DECU_HEALTH_OK_CHOICE;
+    }
+    st.engine_io_ok = app->in.speeds_valid;
+    st.sync_ok = (app->cfg.clock_mode == DECU_CLOCK_REALTIME) || app->have_sync;
+    st.e2e_faults_engine_bus =
+        (app->cnt.rx_rejected > 0xFFFFFFFFu) ? 0xFFFFFFFFu : (uint32_t)app->cnt.rx_rejected;
+    decu_acft_transmit(&app->acft, k, &st);
 }
 
 /* ------------------------------------------------------------------------ */
@@ -364,6 +400,14 @@ decu_app_status_t decu_app_init(decu_app_t *app, const decu_config_t *cfg)
         decu_log(DECU_LOG_ERROR, "engine bus '%s': start failed: %s", cfg->engine_if,
                  hal_status_str(st));
         return DECU_APP_E_BUS;
+    }
+    if (strlen(cfg->aircraft_if) != 0u) {
+        st = decu_acft_open(&app->acft, cfg->aircraft_if, cfg->engine_id);
+        if (st != HAL_OK) {
+            decu_log(DECU_LOG_ERROR, "aircraft bus '%s': %s", cfg->aircraft_if, hal_status_str(st));
+            return DECU_APP_E_BUS;
+        }
+        decu_acft_send_version(&app->acft);
     }
     if (cfg->watchdog_ms != 0u) {
         st = hal_wdg_start(cfg->watchdog_ms);
@@ -511,6 +555,11 @@ void decu_app_report(const decu_app_t *app)
              (unsigned long long)ex->frames_run, (unsigned long long)ex->overruns,
              (unsigned long long)ex->frames_skipped, (unsigned long long)app->cnt.sync_frames,
              (unsigned long long)app->cnt.sync_gaps, (unsigned long long)app->cnt.sync_timeouts);
+    if (app->acft.open) {
+        decu_log(DECU_LOG_INFO, "  aircraft bus: rx %llu rejected %llu; tx %llu failed %llu",
+                 (unsigned long long)app->acft.rx_frames, (unsigned long long)app->acft.rx_rejected,
+                 (unsigned long long)app->acft.tx_frames, (unsigned long long)app->acft.tx_failed);
+    }
     decu_log(DECU_LOG_INFO, "  rx %llu rejected %llu error-frames %llu; tx %llu failed %llu",
              (unsigned long long)app->cnt.rx_frames, (unsigned long long)app->cnt.rx_rejected,
              (unsigned long long)app->cnt.rx_error_frames, (unsigned long long)app->cnt.tx_frames,
@@ -535,6 +584,7 @@ void decu_app_shutdown(decu_app_t *app)
             decu_log(DECU_LOG_WARN, "watchdog stop: %s", hal_status_str(st));
         }
     }
+    decu_acft_close(&app->acft);
     if (app->eng_open) {
         const hal_status_t st = hal_can_close(app->eng_bus);
         if (st != HAL_OK) {

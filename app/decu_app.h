@@ -17,6 +17,7 @@
 #include <stdbool.h>
 #include <stdint.h>
 
+#include "decu_acft.h"
 #include "decu_config.h"
 #include "decu_exec.h"
 #include "hal_can.h"
@@ -56,6 +57,13 @@ typedef struct {
     uint64_t resets; /* SIM_SYNC reset commands applied */
 } decu_app_counters_t;
 
+/* Malfunctions of the box itself, set by the simulator (SIM_CONTROL). */
+typedef struct {
+    bool decu_fail;
+    bool lane_a_fail;
+    bool lane_b_fail;
+} decu_malf_t;
+
 typedef struct {
     decu_config_t cfg;
     hal_can_bus_t eng_bus;
@@ -68,6 +76,8 @@ typedef struct {
     decu_outputs_t out;
     decu_control_t ctl;
     decu_app_counters_t cnt;
+    decu_malf_t malf;
+    decu_acft_t acft; /* aircraft bus (open when cfg.aircraft_if is set) */
     /* lockstep */
     bool sync_pending;     /* a SIM_SYNC has been received and not yet served */
     bool have_sync;        /* at least one SIM_SYNC served */

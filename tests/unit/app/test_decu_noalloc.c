@@ -106,6 +106,7 @@ static void test_no_allocation_after_init(void **state)
     install_counter();
     decu_config_t cfg;
     decu_test_config(&cfg, "lo_noalloc");
+    strcpy(cfg.aircraft_if, "lo_noalloc_ac"); /* aircraft bus in the counted loop too */
     test_rig_t rig;
     test_rig_open(&rig, "lo_noalloc");
     assert_int_equal(decu_app_init(&g_app, &cfg), DECU_APP_OK);
@@ -138,6 +139,7 @@ static void test_no_allocation_after_init(void **state)
     assert_int_equal(g_app.exec.frames_run, 20000);
     assert_true(g_app.cnt.rx_rejected > 0u); /* the corrupted frames were exercised */
     assert_int_equal(g_allocs, 0);
+    assert_true(g_app.acft.tx_frames > 0u); /* the aircraft-bus path ran */
     decu_app_shutdown(&g_app);
     test_rig_close(&rig);
 }
