@@ -140,8 +140,10 @@ void decu_acft_receive(decu_acft_t *ac)
             /* not for this box: the filters let nothing else through */
         }
     }
-    const uint32_t cmd_id = (ac->engine_id == 1u) ? PSSM_CAN_ACFT_ENG_CMD_E1_FRAME_ID
-                                                  : PSSM_CAN_ACFT_ENG_CMD_E2_FRAME_ID;
+    uint32_t cmd_id = PSSM_CAN_ACFT_ENG_CMD_E2_FRAME_ID;
+    if (ac->engine_id == 1u) {
+        cmd_id = PSSM_CAN_ACFT_ENG_CMD_E1_FRAME_ID;
+    }
     ac->in.pla_valid = pssm_e2e_rx_valid(&ac->rx, pssm_e2e_rx_find(&ac->rx, cmd_id, false));
     ac->in.air_data_valid =
         ac->air_flag &&
