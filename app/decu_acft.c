@@ -38,11 +38,17 @@ hal_status_t decu_acft_open(decu_acft_t *ac, const char *ifname, uint8_t engine_
         ac->n_rows = PSSM_CAN_AIRCRAFT_DECU1_MSG_COUNT;
         filters = pssm_can_aircraft_decu1_filters;
         n_filters = PSSM_CAN_AIRCRAFT_DECU1_FILTER_COUNT;
+        ac->id_cmd = PSSM_CAN_ACFT_ENG_CMD_E1_FRAME_ID;
+        ac->id_status = PSSM_CAN_DECU1_STATUS_FRAME_ID;
+        ac->id_version = PSSM_CAN_DECU1_VERSION_FRAME_ID;
     } else {
         ac->table = pssm_can_aircraft_decu2_msgs;
         ac->n_rows = PSSM_CAN_AIRCRAFT_DECU2_MSG_COUNT;
         filters = pssm_can_aircraft_decu2_filters;
         n_filters = PSSM_CAN_AIRCRAFT_DECU2_FILTER_COUNT;
+        ac->id_cmd = PSSM_CAN_ACFT_ENG_CMD_E2_FRAME_ID;
+        ac->id_status = PSSM_CAN_DECU2_STATUS_FRAME_ID;
+        ac->id_version = PSSM_CAN_DECU2_VERSION_FRAME_ID;
     }
     if ((ac->n_rows > DECU_ACFT_MSG_MAX) ||
         (pssm_e2e_rx_init(&ac->rx, ac->table, ac->n_rows, ac->rx_msgs, DECU_ACFT_MSG_MAX) != 0)) {
@@ -62,32 +68,22 @@ hal_status_t decu_acft_open(decu_acft_t *ac, const char *ifname, uint8_t engine_
     return st;
 }
 
+/* Engine 1 and engine 2 messages of the aircraft bus have identical layouts
+ * (can_dbc/dbcgen.py rejects a DBC where the twins differ), so one codec
+ * serves both boxes; only the identifier depends on the engine. */
 static void on_eng_cmd(decu_acft_t *ac, const hal_can_frame_t *f)
 {
     decu_acft_inputs_t *in = &ac->in;
-    if (ac->engine_id == 1u) {
-        struct pssm_can_acft_eng_cmd_e1_t m;
-        if (pssm_can_acft_eng_cmd_e1_unpack(&m, f->data, f->dlc) != 0) {
-            ac->rx_rejected++;
-            return;
-        }
-        in->pla_deg = pssm_can_acft_eng_cmd_e1_pla_deg_decode(m.pla_deg);
-        in->master_on = m.master_on != 0u;
-        in->start_sel = m.start_sel != 0u;
-        in->relight_sel = m.relight_sel != 0u;
-        in->reheat_enable = m.reheat_enable != 0u;
-    } else {
-        struct pssm_can_acft_eng_cmd_e2_t m;
-        if (pssm_can_acft_eng_cmd_e2_unpack(&m, f->data, f->dlc) != 0) {
-            ac->rx_rejected++;
-            return;
-        }
-        in->pla_deg = pssm_can_acft_eng_cmd_e2_pla_deg_decode(m.pla_deg);
-        in->master_on = m.master_on != 0u;
-        in->start_sel = m.start_sel != 0u;
-        in->relight_sel = m.relight_sel != 0u;
-        in->reheat_enable = m.reheat_enable != 0u;
+    struct pssm_can_acft_eng_cmd_e1_t m;
+    if (pssm_can_acft_eng_cmd_e1_unpack(&m, f->data, f->dlc) != 0) {
+        ac->rx_rejected++;
+        return;
     }
+    in->pla_deg = pssm_can_acft_eng_cmd_e1_pla_deg_decode(m.pla_deg);
+    in->master_on = m.master_on != 0u;
+    in->start_sel = m.start_sel != 0u;
+    in->relight_sel = m.relight_sel != 0u;
+    in->reheat_enable = m.reheat_enable != 0u;
 }
 
 static void on_air_data(decu_acft_t *ac, const hal_can_frame_t *f)
@@ -131,8 +127,7 @@ void decu_acft_receive(decu_acft_t *ac)
             ac->rx_rejected++;
             continue;
         }
-        if ((f.id == PSSM_CAN_ACFT_ENG_CMD_E1_FRAME_ID) ||
-            (f.id == PSSM_CAN_ACFT_ENG_CMD_E2_FRAME_ID)) {
+        if (f.id == ac->id_cmd) {
             on_eng_cmd(ac, &f);
         } else if (f.id == PSSM_CAN_FCS_AIR_DATA_FRAME_ID) {
             on_air_data(ac, &f);
@@ -140,11 +135,7 @@ void decu_acft_receive(decu_acft_t *ac)
             /* not for this box: the filters let nothing else through */
         }
     }
-    uint32_t cmd_id = PSSM_CAN_ACFT_ENG_CMD_E2_FRAME_ID;
-    if (ac->engine_id == 1u) {
-        cmd_id = PSSM_CAN_ACFT_ENG_CMD_E1_FRAME_ID;
-    }
-    ac->in.pla_valid = pssm_e2e_rx_valid(&ac->rx, pssm_e2e_rx_find(&ac->rx, cmd_id, false));
+    ac->in.pla_valid = pssm_e2e_rx_valid(&ac->rx, pssm_e2e_rx_find(&ac->rx, ac->id_cmd, false));
     ac->in.air_data_valid =
         ac->air_flag &&
         pssm_e2e_rx_valid(&ac->rx,
@@ -168,71 +159,41 @@ void decu_acft_send_version(decu_acft_t *ac)
     if (!ac->open) {
         return;
     }
-    if (ac->engine_id == 1u) {
-        struct pssm_can_decu1_version_t v;
-        (void)pssm_can_decu1_version_init(&v);
-        v.ver_major = decu_version.major;
-        v.ver_minor = decu_version.minor;
-        v.ver_patch = decu_version.patch;
-        v.build_dirty = decu_version.dirty;
-        v.dbc_hash = decu_version.dbc_hash;
-        acft_send(ac, PSSM_CAN_DECU1_VERSION_FRAME_ID, buf,
-                  pssm_can_decu1_version_pack(buf, &v, sizeof buf));
-    } else {
-        struct pssm_can_decu2_version_t v;
-        (void)pssm_can_decu2_version_init(&v);
-        v.ver_major = decu_version.major;
-        v.ver_minor = decu_version.minor;
-        v.ver_patch = decu_version.patch;
-        v.build_dirty = decu_version.dirty;
-        v.dbc_hash = decu_version.dbc_hash;
-        acft_send(ac, PSSM_CAN_DECU2_VERSION_FRAME_ID, buf,
-                  pssm_can_decu2_version_pack(buf, &v, sizeof buf));
-    }
+    struct pssm_can_decu1_version_t v; /* twin layout of DECU2_VERSION */
+    (void)pssm_can_decu1_version_init(&v);
+    v.ver_major = decu_version.major;
+    v.ver_minor = decu_version.minor;
+    v.ver_patch = decu_version.patch;
+    v.build_dirty = decu_version.dirty;
+    v.dbc_hash = decu_version.dbc_hash;
+    acft_send(ac, ac->id_version, buf, pssm_can_decu1_version_pack(buf, &v, sizeof buf));
+}
+
+static uint8_t flag(bool b)
+{
+    return b ? (uint8_t)1u : (uint8_t)0u;
 }
 
 static void send_status(decu_acft_t *ac, const decu_acft_status_t *st)
 {
     uint8_t buf[8];
-    uint32_t faults = st->e2e_faults_engine_bus + decu_acft_e2e_faults(ac);
-    const uint16_t faults16 = (faults > 0xFFFFu) ? (uint16_t)0xFFFFu : (uint16_t)faults;
-    const uint8_t io_ok = st->engine_io_ok ? (uint8_t)1u : (uint8_t)0u;
-    const uint8_t thrust = (st->engine_io_ok && (st->decu_mode == 1u)) ? (uint8_t)1u : (uint8_t)0u;
-    if (ac->engine_id == 1u) {
-        struct pssm_can_decu1_status_t s;
-        (void)pssm_can_decu1_status_init(&s);
-        s.decu_mode = st->decu_mode;
-        s.decu_health = st->decu_health;
-        s.active_lane = st->lane_a_ok ? (uint8_t)0u : (uint8_t)1u;
-        s.lane_a_ok = st->lane_a_ok ? (uint8_t)1u : (uint8_t)0u;
-        s.lane_b_ok = st->lane_b_ok ? (uint8_t)1u : (uint8_t)0u;
-        s.thrust_avail = thrust;
-        s.engine_io_ok = io_ok;
-        s.sync_ok = st->sync_ok ? (uint8_t)1u : (uint8_t)0u;
-        s.pla_valid = ac->in.pla_valid ? (uint8_t)1u : (uint8_t)0u;
-        s.air_data_used = ac->in.air_data_valid ? (uint8_t)1u : (uint8_t)0u;
-        s.e2e_faults = faults16;
-        s.status_seq = ac->status_seq;
-        acft_send(ac, PSSM_CAN_DECU1_STATUS_FRAME_ID, buf,
-                  pssm_can_decu1_status_pack(buf, &s, sizeof buf));
-    } else {
-        struct pssm_can_decu2_status_t s;
-        (void)pssm_can_decu2_status_init(&s);
-        s.decu_mode = st->decu_mode;
-        s.decu_health = st->decu_health;
-        s.active_lane = st->lane_a_ok ? (uint8_t)0u : (uint8_t)1u;
-        s.lane_a_ok = st->lane_a_ok ? (uint8_t)1u : (uint8_t)0u;
-        s.lane_b_ok = st->lane_b_ok ? (uint8_t)1u : (uint8_t)0u;
-        s.thrust_avail = thrust;
-        s.engine_io_ok = io_ok;
-        s.sync_ok = st->sync_ok ? (uint8_t)1u : (uint8_t)0u;
-        s.pla_valid = ac->in.pla_valid ? (uint8_t)1u : (uint8_t)0u;
-        s.air_data_used = ac->in.air_data_valid ? (uint8_t)1u : (uint8_t)0u;
-        s.e2e_faults = faults16;
-        s.status_seq = ac->status_seq;
-        acft_send(ac, PSSM_CAN_DECU2_STATUS_FRAME_ID, buf,
-                  pssm_can_decu2_status_pack(buf, &s, sizeof buf));
-    }
+    const uint32_t faults = st->e2e_faults_engine_bus + decu_acft_e2e_faults(ac);
+    struct pssm_can_decu1_status_t s; /* twin layout of DECU2_STATUS */
+    (void)pssm_can_decu1_status_init(&s);
+    s.decu_mode = st->decu_mode;
+    s.decu_health = st->decu_health;
+    s.active_lane = flag(!st->lane_a_ok); /* 0 = lane A, 1 = lane B */
+    s.lane_a_ok = flag(st->lane_a_ok);
+    s.lane_b_ok = flag(st->lane_b_ok);
+    s.thrust_avail =
+        flag(st->engine_io_ok && (st->decu_mode == PSSM_CAN_DECU1_STATUS_DECU_MODE_NORMAL_CHOICE));
+    s.engine_io_ok = flag(st->engine_io_ok);
+    s.sync_ok = flag(st->sync_ok);
+    s.pla_valid = flag(ac->in.pla_valid);
+    s.air_data_used = flag(ac->in.air_data_valid);
+    s.e2e_faults = (faults > 0xFFFFu) ? (uint16_t)0xFFFFu : (uint16_t)faults;
+    s.status_seq = ac->status_seq;
+    acft_send(ac, ac->id_status, buf, pssm_can_decu1_status_pack(buf, &s, sizeof buf));
     ac->status_seq++;
 }
 

@@ -47,6 +47,9 @@ typedef struct {
     bool open;
     uint8_t engine_id; /* 1 or 2 */
     hal_can_bus_t bus;
+    uint32_t id_cmd;     /* ACFT_ENG_CMD_En */
+    uint32_t id_status;  /* DECUn_STATUS */
+    uint32_t id_version; /* DECUn_VERSION */
     const pssm_can_msg_info_t *table;
     uint32_t n_rows;
     pssm_e2e_rx_t rx;
