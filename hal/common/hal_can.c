@@ -84,7 +84,7 @@ const char *hal_status_str(hal_status_t st)
 
 static hal_can_bus_entry_t *hal_can_entry(hal_can_bus_t bus)
 {
-    if (bus >= BOARD_CAN_MAX_BUSES || hal_can_buses[bus].in_use == 0u) {
+    if ((bus >= BOARD_CAN_MAX_BUSES) || (hal_can_buses[bus].in_use == 0u)) {
         return NULL;
     }
     return &hal_can_buses[bus];
@@ -92,15 +92,15 @@ static hal_can_bus_entry_t *hal_can_entry(hal_can_bus_t bus)
 
 static int hal_can_name_char_ok(char c)
 {
-    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' ||
-           c == '.' || c == ':' || c == '-';
+    return ((c >= 'a') && (c <= 'z')) || ((c >= 'A') && (c <= 'Z')) || ((c >= '0') && (c <= '9')) ||
+           (c == '_') || (c == '.') || (c == ':') || (c == '-');
 }
 
 /* Length of a valid name, or 0 when NAME is not one. */
 static uint32_t hal_can_name_len(const char *name)
 {
     uint32_t len = 0u;
-    while (len <= HAL_CAN_NAME_MAX && name[len] != '\0') {
+    while ((len <= HAL_CAN_NAME_MAX) && (name[len] != '\0')) {
         if (!hal_can_name_char_ok(name[len])) {
             return 0u;
         }
@@ -117,7 +117,7 @@ static int hal_can_id_ok(uint32_t id, uint8_t flags)
 
 hal_status_t hal_can_open(const char *ifname, hal_can_bus_t *bus)
 {
-    if (ifname == NULL || bus == NULL) {
+    if ((ifname == NULL) || (bus == NULL)) {
         return HAL_E_INVAL;
     }
     uint32_t len = hal_can_name_len(ifname);
@@ -158,7 +158,7 @@ hal_status_t hal_can_add_filter(hal_can_bus_t bus, const hal_can_filter_t *flt)
     if (e == NULL) {
         return HAL_E_NOBUS;
     }
-    if (flt == NULL || (flt->flags & ~HAL_CAN_FLAG_EXT) != 0u ||
+    if ((flt == NULL) || ((flt->flags & ~HAL_CAN_FLAG_EXT) != 0u) ||
         !hal_can_id_ok(flt->id, flt->flags) || !hal_can_id_ok(flt->mask, flt->flags)) {
         return HAL_E_INVAL;
     }
@@ -202,9 +202,9 @@ hal_status_t hal_can_send(hal_can_bus_t bus, const hal_can_frame_t *frame)
     if (e == NULL) {
         return HAL_E_NOBUS;
     }
-    if (frame == NULL || frame->dlc > HAL_CAN_MAX_DLC ||
-        (frame->flags & ~HAL_CAN_FLAGS_VALID) != 0u || (frame->flags & HAL_CAN_FLAG_ERR) != 0u ||
-        !hal_can_id_ok(frame->id, frame->flags)) {
+    if ((frame == NULL) || (frame->dlc > HAL_CAN_MAX_DLC) ||
+        ((frame->flags & ~HAL_CAN_FLAGS_VALID) != 0u) ||
+        ((frame->flags & HAL_CAN_FLAG_ERR) != 0u) || !hal_can_id_ok(frame->id, frame->flags)) {
         return HAL_E_INVAL;
     }
     if (e->started == 0u) {
@@ -254,6 +254,8 @@ static void hal_can_track_error(hal_can_bus_entry_t *e, const hal_can_frame_t *f
         e->state = HAL_CAN_STATE_ERROR_ACTIVE;
     } else if (e->state == HAL_CAN_STATE_BUS_OFF) {
         return; /* only a restart leaves bus-off */
+    } else {
+        /* no restart, not bus-off: the controller bits below decide */
     }
     if ((f->id & CAN_ERR_CRTL) != 0u) {
         uint8_t c = f->data[1];
@@ -277,7 +279,7 @@ static int hal_can_filter_pass(const hal_can_bus_entry_t *e, const hal_can_frame
     uint8_t ext = f->flags & HAL_CAN_FLAG_EXT;
     for (uint32_t i = 0u; i < e->n_filters; i++) {
         const hal_can_filter_t *flt = &e->filters[i];
-        if ((flt->flags & HAL_CAN_FLAG_EXT) == ext && ((f->id ^ flt->id) & flt->mask) == 0u) {
+        if (((flt->flags & HAL_CAN_FLAG_EXT) == ext) && (((f->id ^ flt->id) & flt->mask) == 0u)) {
             return 1;
         }
     }
@@ -312,22 +314,21 @@ static uint32_t hal_can_deliver(hal_can_bus_entry_t *e, const hal_can_frame_t *f
 /* Bounded drain of the OS into the queue; *N_RX gets the number queued. */
 static hal_status_t hal_can_drain(hal_can_bus_t bus, hal_can_bus_entry_t *e, uint32_t *n_rx)
 {
-    hal_status_t st = HAL_OK;
     uint32_t queued = 0u;
-    for (uint32_t i = 0u; i < BOARD_CAN_POLL_MAX_FRAMES; i++) {
+    uint32_t i = 0u;
+    hal_status_t r = HAL_OK;
+    /* Until the OS has nothing more (HAL_E_AGAIN), an error, or the bound. */
+    while ((r == HAL_OK) && (i < BOARD_CAN_POLL_MAX_FRAMES)) {
         hal_can_frame_t f;
         uint32_t malformed = 0u;
-        hal_status_t r = hal_can_impl_read_nb(bus, &f, &malformed);
+        r = hal_can_impl_read_nb(bus, &f, &malformed);
         e->cnt.rx_malformed += malformed;
-        if (r == HAL_E_AGAIN) {
-            break;
+        if (r == HAL_OK) {
+            queued += hal_can_deliver(e, &f);
         }
-        if (r != HAL_OK) {
-            st = r;
-            break;
-        }
-        queued += hal_can_deliver(e, &f);
+        i++;
     }
+    hal_status_t st = (r == HAL_E_AGAIN) ? HAL_OK : r;
     uint32_t drops = hal_can_impl_rx_drops(bus);
     if (drops != e->os_drops_seen) {
         e->cnt.rx_overflow += drops - e->os_drops_seen;
@@ -393,10 +394,13 @@ hal_status_t hal_can_wait(hal_can_bus_t bus, uint64_t timeout_ns)
         return HAL_OK;
     }
     uint64_t now = hal_time_mono_ns();
-    uint64_t deadline = (timeout_ns > UINT64_MAX - now) ? UINT64_MAX : now + timeout_ns;
+    uint64_t deadline = (timeout_ns > (UINT64_MAX - now)) ? UINT64_MAX : (now + timeout_ns);
     for (uint32_t round = 0u; round < HAL_CAN_WAIT_MAX_ROUNDS; round++) {
-        uint64_t rem = (deadline > now) ? deadline - now : 0u;
-        if (round > 0u && rem == 0u) {
+        uint64_t rem = 0u;
+        if (deadline > now) {
+            rem = deadline - now;
+        }
+        if ((round > 0u) && (rem == 0u)) {
             break;
         }
         hal_status_t st = hal_can_impl_wait(bus, rem);
@@ -429,7 +433,7 @@ hal_status_t hal_can_get_state(hal_can_bus_t bus, hal_can_state_t *state,
     if (e == NULL) {
         return HAL_E_NOBUS;
     }
-    if (state == NULL && counters == NULL) {
+    if ((state == NULL) && (counters == NULL)) {
         return HAL_E_INVAL;
     }
     if (state != NULL) {

@@ -73,7 +73,7 @@ hal_status_t hal_can_impl_send(hal_can_bus_t bus, const hal_can_frame_t *frame,
     *n_peer_drops = 0u;
     for (uint32_t i = 0u; i < BOARD_CAN_MAX_BUSES; i++) {
         hal_lb_port_t *p = &hal_lb_ports[i];
-        if (i == bus || p->started == 0u || strcmp(p->name, hal_lb_ports[bus].name) != 0) {
+        if ((i == bus) || (p->started == 0u) || (strcmp(p->name, hal_lb_ports[bus].name) != 0)) {
             continue;
         }
         (void)hal_lb_push(p, &f); /* a full queue is counted in p->drops */
@@ -104,7 +104,7 @@ hal_status_t hal_can_impl_wait(hal_can_bus_t bus, uint64_t timeout_ns)
      * pass (absolute sleep, immune to EINTR drift). */
     if (timeout_ns != 0u) {
         uint64_t now = hal_time_mono_ns();
-        uint64_t until = (timeout_ns > UINT64_MAX - now) ? UINT64_MAX : now + timeout_ns;
+        uint64_t until = (timeout_ns > (UINT64_MAX - now)) ? UINT64_MAX : (now + timeout_ns);
         if (hal_time_sleep_until_ns(until) != HAL_OK) {
             return HAL_E_IO;
         }
@@ -124,7 +124,7 @@ void hal_can_impl_close(hal_can_bus_t bus)
 
 hal_status_t hal_can_loopback_inject(hal_can_bus_t bus, const hal_can_frame_t *frame)
 {
-    if (bus >= BOARD_CAN_MAX_BUSES || frame == NULL || frame->dlc > HAL_CAN_MAX_DLC) {
+    if ((bus >= BOARD_CAN_MAX_BUSES) || (frame == NULL) || (frame->dlc > HAL_CAN_MAX_DLC)) {
         return HAL_E_INVAL;
     }
     hal_lb_port_t *p = &hal_lb_ports[bus];

@@ -19,14 +19,14 @@ static uint64_t hal_posix_os_mono_ns(void)
 {
     struct timespec ts;
     (void)clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (uint64_t)ts.tv_sec * HAL_NS_PER_S + (uint64_t)ts.tv_nsec;
+    return ((uint64_t)ts.tv_sec * HAL_NS_PER_S) + (uint64_t)ts.tv_nsec;
 }
 #define HAL_POSIX_MAX_EINTR 1000u
 
 hal_status_t hal_posix_wait_readable(const int *fds, uint32_t n, uint64_t timeout_ns)
 {
     struct pollfd pfd[HAL_POSIX_MAX_FDS];
-    if (n == 0u || n > HAL_POSIX_MAX_FDS) {
+    if ((n == 0u) || (n > HAL_POSIX_MAX_FDS)) {
         return HAL_E_INVAL;
     }
     for (uint32_t i = 0u; i < n; i++) {
@@ -37,10 +37,12 @@ hal_status_t hal_posix_wait_readable(const int *fds, uint32_t n, uint64_t timeou
     uint64_t start = hal_posix_os_mono_ns();
     for (uint32_t i = 0u; i < HAL_POSIX_MAX_EINTR; i++) {
         uint64_t spent = hal_posix_os_mono_ns() - start;
-        uint64_t rem = (spent >= timeout_ns) ? 0u : timeout_ns - spent;
+        uint64_t rem = (spent >= timeout_ns) ? 0u : (timeout_ns - spent);
+        uint64_t rem_s = rem / HAL_NS_PER_S;
+        uint64_t rem_ns = rem % HAL_NS_PER_S;
         struct timespec ts;
-        ts.tv_sec = (time_t)(rem / HAL_NS_PER_S);
-        ts.tv_nsec = (long)(rem % HAL_NS_PER_S);
+        ts.tv_sec = (time_t)rem_s;
+        ts.tv_nsec = (long)rem_ns;
         int rc = ppoll(pfd, (nfds_t)n, &ts, NULL);
         if (rc > 0) {
             return HAL_OK;
@@ -62,15 +64,16 @@ uint64_t hal_posix_rx_timestamp_ns(struct msghdr *msg)
         if (c->cmsg_level != SOL_SOCKET) {
             continue;
         }
-        if (c->cmsg_type == SCM_TIMESTAMPNS && c->cmsg_len >= CMSG_LEN(sizeof(struct timespec))) {
+        if ((c->cmsg_type == SCM_TIMESTAMPNS) &&
+            (c->cmsg_len >= CMSG_LEN(sizeof(struct timespec)))) {
             struct timespec ts;
             memcpy(&ts, CMSG_DATA(c), sizeof(ts));
-            return (uint64_t)ts.tv_sec * HAL_NS_PER_S + (uint64_t)ts.tv_nsec;
+            return ((uint64_t)ts.tv_sec * HAL_NS_PER_S) + (uint64_t)ts.tv_nsec;
         }
-        if (c->cmsg_type == SCM_TIMESTAMP && c->cmsg_len >= CMSG_LEN(sizeof(struct timeval))) {
+        if ((c->cmsg_type == SCM_TIMESTAMP) && (c->cmsg_len >= CMSG_LEN(sizeof(struct timeval)))) {
             struct timeval tv;
             memcpy(&tv, CMSG_DATA(c), sizeof(tv));
-            return (uint64_t)tv.tv_sec * HAL_NS_PER_S + (uint64_t)tv.tv_usec * 1000u;
+            return ((uint64_t)tv.tv_sec * HAL_NS_PER_S) + ((uint64_t)tv.tv_usec * 1000u);
         }
     }
     return hal_time_real_ns();

@@ -12,7 +12,7 @@
 
 static uint64_t hal_time_ts_ns(const struct timespec *ts)
 {
-    return (uint64_t)ts->tv_sec * HAL_NS_PER_S + (uint64_t)ts->tv_nsec;
+    return ((uint64_t)ts->tv_sec * HAL_NS_PER_S) + (uint64_t)ts->tv_nsec;
 }
 
 #if defined(BOARD_HOST) && BOARD_HOST
@@ -66,9 +66,11 @@ hal_status_t hal_time_sleep_until_ns(uint64_t abs_ns)
         return HAL_OK;
     }
 #endif
+    uint64_t abs_s = abs_ns / HAL_NS_PER_S;
+    uint64_t sub_ns = abs_ns % HAL_NS_PER_S;
     struct timespec ts;
-    ts.tv_sec = (time_t)(abs_ns / HAL_NS_PER_S);
-    ts.tv_nsec = (long)(abs_ns % HAL_NS_PER_S);
+    ts.tv_sec = (time_t)abs_s;
+    ts.tv_nsec = (long)sub_ns;
     for (uint32_t i = 0u; i < HAL_TIME_MAX_EINTR; i++) {
         int rc = clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &ts, NULL);
         if (rc == 0) {

@@ -35,7 +35,7 @@ static int hal_wdg_signal(void)
 
 hal_status_t hal_wdg_start(uint32_t timeout_ms)
 {
-    if (timeout_ms == 0u || timeout_ms > HAL_WDG_MAX_TIMEOUT_MS) {
+    if ((timeout_ms == 0u) || (timeout_ms > HAL_WDG_MAX_TIMEOUT_MS)) {
         hal_log("wdg: timeout %u ms out of range 1..%u", timeout_ms, HAL_WDG_MAX_TIMEOUT_MS);
         return HAL_E_INVAL;
     }
@@ -59,8 +59,10 @@ hal_status_t hal_wdg_start(uint32_t timeout_ms)
         return HAL_E_IO;
     }
     memset(&hal_wdg_period, 0, sizeof(hal_wdg_period));
-    hal_wdg_period.it_value.tv_sec = (time_t)(timeout_ms / 1000u);
-    hal_wdg_period.it_value.tv_nsec = (long)(timeout_ms % 1000u) * 1000000L;
+    uint32_t timeout_s = timeout_ms / 1000u;
+    uint32_t rest_ms = timeout_ms % 1000u;
+    hal_wdg_period.it_value.tv_sec = (time_t)timeout_s;
+    hal_wdg_period.it_value.tv_nsec = (long)rest_ms * 1000000L;
     if (timer_settime(hal_wdg_timer, 0, &hal_wdg_period, NULL) != 0) {
         hal_log("wdg: timer_settime failed (errno %d)", errno);
         (void)timer_delete(hal_wdg_timer);

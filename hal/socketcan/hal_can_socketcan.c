@@ -34,6 +34,10 @@
 
 #define HAL_SC_FLUSH_MAX     100000u
 #define HAL_SC_MALFORMED_MAX 8u /* malformed frames skipped per read */
+/* SO_MEMINFO buffer: a fixed size (the analysers cannot see the kernel's
+ * enum), at least SK_MEMINFO_VARS; the kernel copies min(len, its size). */
+#define HAL_SC_MEMINFO_LEN   16u
+_Static_assert(HAL_SC_MEMINFO_LEN >= (unsigned)SK_MEMINFO_VARS, "SO_MEMINFO buffer too small");
 
 typedef struct {
     int fd;
@@ -58,7 +62,7 @@ hal_status_t hal_can_impl_open(hal_can_bus_t bus, const char *ifname)
     int fd = socket(PF_CAN, SOCK_RAW | SOCK_NONBLOCK | SOCK_CLOEXEC, CAN_RAW);
     if (fd < 0) {
         int err = errno;
-        if (err == EAFNOSUPPORT || err == EPROTONOSUPPORT) {
+        if ((err == EAFNOSUPPORT) || (err == EPROTONOSUPPORT)) {
             hal_log("socketcan: open '%s': this kernel has no CAN support (socket: %s)", ifname,
                     strerror(err));
             return HAL_E_NOTSUP;
@@ -81,9 +85,9 @@ hal_status_t hal_can_impl_open(hal_can_bus_t bus, const char *ifname)
     }
     /* Receive nothing until start installs the real filters. */
     int on = 1;
-    if (setsockopt(fd, SOL_CAN_RAW, CAN_RAW_FILTER, NULL, 0) != 0 ||
-        setsockopt(fd, SOL_SOCKET, SO_TIMESTAMPNS, &on, sizeof(on)) != 0 ||
-        setsockopt(fd, SOL_SOCKET, SO_RXQ_OVFL, &on, sizeof(on)) != 0) {
+    if ((setsockopt(fd, SOL_CAN_RAW, CAN_RAW_FILTER, NULL, 0) != 0) ||
+        (setsockopt(fd, SOL_SOCKET, SO_TIMESTAMPNS, &on, sizeof(on)) != 0) ||
+        (setsockopt(fd, SOL_SOCKET, SO_RXQ_OVFL, &on, sizeof(on)) != 0)) {
         hal_log("socketcan: open '%s': setsockopt failed: %s", ifname, strerror(errno));
         (void)close(fd);
         return HAL_E_IO;
@@ -142,8 +146,8 @@ hal_status_t hal_can_impl_start(hal_can_bus_t bus)
                         (socklen_t)(p->n_kf * sizeof(struct can_filter)));
     }
     can_err_mask_t err_mask = CAN_ERR_MASK;
-    if (rc != 0 ||
-        setsockopt(p->fd, SOL_CAN_RAW, CAN_RAW_ERR_FILTER, &err_mask, sizeof(err_mask)) != 0) {
+    if ((rc != 0) ||
+        (setsockopt(p->fd, SOL_CAN_RAW, CAN_RAW_ERR_FILTER, &err_mask, sizeof(err_mask)) != 0)) {
         hal_log("socketcan: start: setsockopt(CAN_RAW_FILTER/ERR_FILTER) failed: %s",
                 strerror(errno));
         return HAL_E_IO;
@@ -162,7 +166,7 @@ hal_status_t hal_can_impl_send(hal_can_bus_t bus, const hal_can_frame_t *frame,
     if (n == (ssize_t)sizeof(cf)) {
         return HAL_OK;
     }
-    if (n < 0 && (errno == EAGAIN || errno == EWOULDBLOCK || errno == ENOBUFS)) {
+    if ((n < 0) && ((errno == EAGAIN) || (errno == EWOULDBLOCK) || (errno == ENOBUFS))) {
         return HAL_E_AGAIN;
     }
     hal_log("socketcan: send failed: %s", (n < 0) ? strerror(errno) : "short write");
@@ -183,20 +187,20 @@ static hal_status_t hal_sc_read_one(hal_sc_port_t *p, hal_can_frame_t *frame)
     msg.msg_controllen = sizeof(cbuf);
     ssize_t n = recvmsg(p->fd, &msg, MSG_DONTWAIT);
     if (n < 0) {
-        if (errno == EAGAIN || errno == EWOULDBLOCK || errno == EINTR) {
+        if ((errno == EAGAIN) || (errno == EWOULDBLOCK) || (errno == EINTR)) {
             return HAL_E_AGAIN;
         }
         hal_log("socketcan: recvmsg failed: %s", strerror(errno));
         return HAL_E_IO;
     }
     for (struct cmsghdr *c = CMSG_FIRSTHDR(&msg); c != NULL; c = CMSG_NXTHDR(&msg, c)) {
-        if (c->cmsg_level == SOL_SOCKET && c->cmsg_type == SO_RXQ_OVFL &&
-            c->cmsg_len >= CMSG_LEN(sizeof(uint32_t))) {
+        if ((c->cmsg_level == SOL_SOCKET) && (c->cmsg_type == SO_RXQ_OVFL) &&
+            (c->cmsg_len >= CMSG_LEN(sizeof(uint32_t)))) {
             memcpy(&p->kernel_drops, CMSG_DATA(c), sizeof(uint32_t));
         }
     }
-    if ((size_t)n != sizeof(cf) || (msg.msg_flags & MSG_TRUNC) != 0 ||
-        hal_can_from_wire(&cf, frame) != HAL_OK) {
+    if (((size_t)n != sizeof(cf)) || ((msg.msg_flags & MSG_TRUNC) != 0) ||
+        (hal_can_from_wire(&cf, frame) != HAL_OK)) {
         return HAL_E_INVAL;
     }
     frame->ts_ns = hal_posix_rx_timestamp_ns(&msg);
@@ -226,10 +230,10 @@ uint32_t hal_can_impl_rx_drops(hal_can_bus_t bus)
     hal_sc_port_t *p = &hal_sc_ports[bus];
     /* SO_RXQ_OVFL only tells on the next frame queued after a loss; the
      * socket's drop counter (SO_MEMINFO) is current. */
-    uint32_t mem[SK_MEMINFO_VARS];
+    uint32_t mem[HAL_SC_MEMINFO_LEN];
     socklen_t len = (socklen_t)sizeof(mem);
-    if (getsockopt(p->fd, SOL_SOCKET, SO_MEMINFO, mem, &len) == 0 &&
-        len >= (socklen_t)((SK_MEMINFO_DROPS + 1u) * sizeof(uint32_t))) {
+    if ((getsockopt(p->fd, SOL_SOCKET, SO_MEMINFO, mem, &len) == 0) &&
+        (len >= (socklen_t)((SK_MEMINFO_DROPS + 1u) * sizeof(uint32_t)))) {
         p->kernel_drops = mem[SK_MEMINFO_DROPS];
     }
     return p->kernel_drops;

@@ -9,8 +9,9 @@
  *           frame at a time and in batches.
  *
  *   hal_bench [ROUND_TRIPS]   (default 100000) */
+#include <errno.h>
 #include <inttypes.h>
-#include <signal.h>
+#include <stdbool.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -46,13 +47,37 @@ static int die(const char *what, hal_status_t st)
 }
 
 #if defined(HAL_BENCH_UXBUS) || defined(HAL_BENCH_SOCKETCAN)
-static uint32_t rt_ns[MAX_RT];
-
-static int cmp_u32(const void *a, const void *b)
+/* Restore the max-heap below ROOT in V[0..N-1]; the depth bounds the loop. */
+static void sift_u32(uint32_t *v, uint32_t root, uint32_t n)
 {
-    uint32_t x = *(const uint32_t *)a;
-    uint32_t y = *(const uint32_t *)b;
-    return (x > y) - (x < y);
+    uint32_t r = root;
+    while (((2u * r) + 1u) < n) {
+        uint32_t child = (2u * r) + 1u;
+        if (((child + 1u) < n) && (v[child] < v[child + 1u])) {
+            child++;
+        }
+        if (v[r] >= v[child]) {
+            break;
+        }
+        uint32_t t = v[r];
+        v[r] = v[child];
+        v[child] = t;
+        r = child;
+    }
+}
+
+/* Ascending heapsort (no qsort and its void * comparator, no recursion). */
+static void sort_u32(uint32_t *v, uint32_t n)
+{
+    for (uint32_t k = n / 2u; k > 0u; k--) {
+        sift_u32(v, k - 1u, n);
+    }
+    for (uint32_t end = n; end > 1u; end--) {
+        uint32_t t = v[0];
+        v[0] = v[end - 1u];
+        v[end - 1u] = t;
+        sift_u32(v, 0u, end - 1u);
+    }
 }
 
 static double us(uint64_t ns)
@@ -63,7 +88,7 @@ static double us(uint64_t ns)
 static int echo_child(const char *name)
 {
     hal_can_bus_t b;
-    if (hal_can_open(name, &b) != HAL_OK || hal_can_start(b) != HAL_OK) {
+    if ((hal_can_open(name, &b) != HAL_OK) || (hal_can_start(b) != HAL_OK)) {
         return 10;
     }
     for (;;) {
@@ -107,6 +132,7 @@ static int await_pong(hal_can_bus_t b, hal_can_frame_t *f)
 
 static int bench(uint32_t n_rt)
 {
+    static uint32_t rt_ns[MAX_RT];
     char name[32];
 #if defined(HAL_BENCH_SOCKETCAN)
     const char *iface = getenv("PSSM_CAN_IFACE");
@@ -118,7 +144,10 @@ static int bench(uint32_t n_rt)
 #endif
     hal_can_bus_t b;
     hal_status_t st = hal_can_open(name, &b);
-    if (st != HAL_OK || (st = hal_can_start(b)) != HAL_OK) {
+    if (st == HAL_OK) {
+        st = hal_can_start(b);
+    }
+    if (st != HAL_OK) {
         return die("open/start", st);
     }
     pid_t pid = fork();
@@ -132,9 +161,10 @@ static int bench(uint32_t n_rt)
     }
     /* The child joins: wait until an echo comes back. */
     hal_can_frame_t f = mk(ID_PING, 0u);
-    int up = 0;
-    for (int i = 0; i < 500 && !up; i++) {
-        if ((st = hal_can_send(b, &f)) != HAL_OK) {
+    bool up = false;
+    for (int i = 0; (i < 500) && !up; i++) {
+        st = hal_can_send(b, &f);
+        if (st != HAL_OK) {
             return die("send", st);
         }
         up = (hal_can_wait(b, 10000000u) == HAL_OK);
@@ -154,7 +184,8 @@ static int bench(uint32_t n_rt)
     for (uint32_t i = 0u; i < n_rt; i++) {
         uint64_t t = hal_time_mono_ns();
         f = mk(ID_PING, i);
-        if ((st = hal_can_send(b, &f)) != HAL_OK) {
+        st = hal_can_send(b, &f);
+        if (st != HAL_OK) {
             return die("send", st);
         }
         if (!await_pong(b, &f)) {
@@ -164,13 +195,16 @@ static int bench(uint32_t n_rt)
     }
     uint64_t t_rt = hal_time_mono_ns() - t0;
     /* Windowed stream. */
-    const uint32_t n_stream = 4u * n_rt, window = 32u;
-    uint32_t sent = 0u, got = 0u;
+    const uint32_t n_stream = 4u * n_rt;
+    const uint32_t window = 32u;
+    uint32_t sent = 0u;
+    uint32_t got = 0u;
     t0 = hal_time_mono_ns();
     while (got < n_stream) {
-        while (sent < n_stream && sent - got < window) {
+        while ((sent < n_stream) && ((sent - got) < window)) {
             f = mk(ID_PING, sent);
-            if ((st = hal_can_send(b, &f)) != HAL_OK) {
+            st = hal_can_send(b, &f);
+            if (st != HAL_OK) {
                 return die("send", st);
             }
             sent++;
@@ -182,17 +216,19 @@ static int bench(uint32_t n_rt)
     }
     uint64_t t_stream = hal_time_mono_ns() - t0;
     hal_can_counters_t c;
-    if ((st = hal_can_get_state(b, NULL, &c)) != HAL_OK) {
+    st = hal_can_get_state(b, NULL, &c);
+    if (st != HAL_OK) {
         return die("get_state", st);
     }
     f = mk(ID_STOP, 0u);
-    if ((st = hal_can_send(b, &f)) != HAL_OK) {
+    st = hal_can_send(b, &f);
+    if (st != HAL_OK) {
         return die("send", st);
     }
     int status = 0;
     (void)waitpid(pid, &status, 0);
 
-    qsort(rt_ns, n_rt, sizeof(rt_ns[0]), cmp_u32);
+    sort_u32(rt_ns, n_rt);
     (void)printf("### HAL CAN: %s between two processes (hal_bench, bus %s, board %s)\n\n", backend,
                  name, BOARD_NAME);
     (void)printf("| measure | value |\n| --- | --- |\n");
@@ -210,19 +246,35 @@ static int bench(uint32_t n_rt)
     return 0;
 }
 #elif defined(HAL_BENCH_LOOPBACK)
-static int cmp_u64(const void *a, const void *b)
+/* Ascending insertion sort (a few hundred values; no qsort). */
+static void sort_u64(uint64_t *v, uint32_t n)
 {
-    uint64_t x = *(const uint64_t *)a;
-    uint64_t y = *(const uint64_t *)b;
-    return (x > y) - (x < y);
+    for (uint32_t i = 1u; i < n; i++) {
+        uint64_t x = v[i];
+        uint32_t j = i;
+        while ((j > 0u) && (v[j - 1u] > x)) {
+            v[j] = v[j - 1u];
+            j--;
+        }
+        v[j] = x;
+    }
 }
 
 static int bench(uint32_t n_rt)
 {
-    hal_can_bus_t a, b;
-    hal_status_t st;
-    if ((st = hal_can_open("bench", &a)) != HAL_OK || (st = hal_can_start(a)) != HAL_OK ||
-        (st = hal_can_open("bench", &b)) != HAL_OK || (st = hal_can_start(b)) != HAL_OK) {
+    hal_can_bus_t a;
+    hal_can_bus_t b;
+    hal_status_t st = hal_can_open("bench", &a);
+    if (st == HAL_OK) {
+        st = hal_can_start(a);
+    }
+    if (st == HAL_OK) {
+        st = hal_can_open("bench", &b);
+    }
+    if (st == HAL_OK) {
+        st = hal_can_start(b);
+    }
+    if (st != HAL_OK) {
         return die("open/start", st);
     }
     const uint32_t n = 10u * n_rt;
@@ -231,8 +283,14 @@ static int bench(uint32_t n_rt)
     for (uint32_t i = 0u; i < n; i++) {
         f.data[7] = (uint8_t)i;
         uint32_t n_rx = 0u;
-        if ((st = hal_can_send(a, &f)) != HAL_OK || (st = hal_can_poll(b, &n_rx)) != HAL_OK ||
-            (st = hal_can_recv(b, &f)) != HAL_OK) {
+        st = hal_can_send(a, &f);
+        if (st == HAL_OK) {
+            st = hal_can_poll(b, &n_rx);
+        }
+        if (st == HAL_OK) {
+            st = hal_can_recv(b, &f);
+        }
+        if (st != HAL_OK) {
             return die("send/poll/recv", st);
         }
     }
@@ -242,16 +300,19 @@ static int bench(uint32_t n_rt)
     t0 = hal_time_mono_ns();
     for (uint32_t k = 0u; k < n_batches; k++) {
         for (uint32_t i = 0u; i < batch; i++) {
-            if ((st = hal_can_send(a, &f)) != HAL_OK) {
+            st = hal_can_send(a, &f);
+            if (st != HAL_OK) {
                 return die("send", st);
             }
         }
         uint32_t n_rx = 0u;
-        if ((st = hal_can_poll(b, &n_rx)) != HAL_OK || n_rx != batch) {
+        st = hal_can_poll(b, &n_rx);
+        if ((st != HAL_OK) || (n_rx != batch)) {
             return die("poll", st);
         }
         for (uint32_t i = 0u; i < batch; i++) {
-            if ((st = hal_can_recv(b, &f)) != HAL_OK) {
+            st = hal_can_recv(b, &f);
+            if (st != HAL_OK) {
                 return die("recv", st);
             }
         }
@@ -262,12 +323,13 @@ static int bench(uint32_t n_rt)
     const uint64_t t_start = hal_time_mono_ns() + 1000000u;
     for (uint64_t k = 1u; k <= 280u; k++) {
         uint64_t target = t_start + k * HAL_NS_PER_S / 140u;
-        if ((st = hal_time_sleep_until_ns(target)) != HAL_OK) {
+        st = hal_time_sleep_until_ns(target);
+        if (st != HAL_OK) {
             return die("sleep_until", st);
         }
         late_ns[k - 1u] = hal_time_mono_ns() - target;
     }
-    qsort(late_ns, 280u, sizeof(late_ns[0]), cmp_u64);
+    sort_u64(late_ns, 280u);
     (void)printf("### HAL CAN: loopback in one process (hal_bench, board %s)\n\n", BOARD_NAME);
     (void)printf("| measure | value |\n| --- | --- |\n");
     (void)printf("| send + poll + recv, one frame at a time | %.0f ns per frame (%" PRIu32
@@ -290,8 +352,9 @@ int main(int argc, char **argv)
     uint32_t n_rt = 100000u;
     if (argc > 1) {
         char *end = NULL;
+        errno = 0;
         unsigned long v = strtoul(argv[1], &end, 10);
-        if (*end != '\0' || v < 10u || v > MAX_RT) {
+        if ((errno != 0) || (*end != '\0') || (v < 10u) || (v > MAX_RT)) {
             (void)fprintf(stderr, "hal_bench: ROUND_TRIPS '%s': want 10..%u\n", argv[1], MAX_RT);
             return 1;
         }

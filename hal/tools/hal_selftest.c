@@ -5,6 +5,7 @@
  *
  *   hal_selftest BUS [COUNT [LISTEN_MS]]
  * Exit: 0 ok, 1 usage, 2 the HAL refused (status printed). */
+#include <errno.h>
 #include <inttypes.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -22,11 +23,12 @@ static int fail(const char *what, hal_status_t st)
 
 static void print_frame(const char *bus, const hal_can_frame_t *f)
 {
-    char data[2u * HAL_CAN_MAX_DLC + 1u];
-    for (uint32_t i = 0u; i < f->dlc && i < HAL_CAN_MAX_DLC; i++) {
+    char data[(2u * HAL_CAN_MAX_DLC) + 1u];
+    const size_t n = (f->dlc < HAL_CAN_MAX_DLC) ? (size_t)f->dlc : (size_t)HAL_CAN_MAX_DLC;
+    for (size_t i = 0u; i < n; i++) {
         (void)snprintf(&data[2u * i], 3u, "%02X", f->data[i]);
     }
-    data[2u * f->dlc] = '\0';
+    data[2u * n] = '\0';
     uint64_t s = f->ts_ns / HAL_NS_PER_S;
     uint64_t us = (f->ts_ns % HAL_NS_PER_S) / 1000u;
     if ((f->flags & HAL_CAN_FLAG_ERR) != 0u) {
@@ -43,21 +45,29 @@ static void print_frame(const char *bus, const hal_can_frame_t *f)
 
 int main(int argc, char **argv)
 {
-    if (argc < 2 || argc > 4) {
+    if ((argc < 2) || (argc > 4)) {
         (void)fprintf(stderr, "usage: %s BUS [COUNT [LISTEN_MS]]   (board %s)\n", argv[0],
                       BOARD_NAME);
         return 1;
     }
     char *end = NULL;
-    unsigned long count = (argc > 2) ? strtoul(argv[2], &end, 10) : 1ul;
-    if (argc > 2 && (*end != '\0' || count > 100000ul)) {
-        (void)fprintf(stderr, "hal_selftest: COUNT '%s': want 0..100000\n", argv[2]);
-        return 1;
+    unsigned long count = 1UL;
+    if (argc > 2) {
+        errno = 0;
+        count = strtoul(argv[2], &end, 10);
+        if ((errno != 0) || (*end != '\0') || (count > 100000UL)) {
+            (void)fprintf(stderr, "hal_selftest: COUNT '%s': want 0..100000\n", argv[2]);
+            return 1;
+        }
     }
-    unsigned long listen_ms = (argc > 3) ? strtoul(argv[3], &end, 10) : 200ul;
-    if (argc > 3 && (*end != '\0' || listen_ms > 600000ul)) {
-        (void)fprintf(stderr, "hal_selftest: LISTEN_MS '%s': want 0..600000\n", argv[3]);
-        return 1;
+    unsigned long listen_ms = 200UL;
+    if (argc > 3) {
+        errno = 0;
+        listen_ms = strtoul(argv[3], &end, 10);
+        if ((errno != 0) || (*end != '\0') || (listen_ms > 600000UL)) {
+            (void)fprintf(stderr, "hal_selftest: LISTEN_MS '%s': want 0..600000\n", argv[3]);
+            return 1;
+        }
     }
     hal_can_bus_t bus;
     hal_status_t st = hal_can_open(argv[1], &bus);
@@ -78,7 +88,7 @@ int main(int argc, char **argv)
         f.data[2] = (uint8_t)(i >> 8);
         f.data[3] = (uint8_t)i;
         st = hal_can_send(bus, &f);
-        if (st != HAL_OK && st != HAL_E_AGAIN) {
+        if ((st != HAL_OK) && (st != HAL_E_AGAIN)) {
             return fail("send", st);
         }
     }

@@ -22,8 +22,8 @@
 
 #include <errno.h>
 #include <fcntl.h>
+#include <stdbool.h>
 #include <stddef.h>
-#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/socket.h>
@@ -61,24 +61,56 @@ typedef struct {
 
 static hal_ux_port_t hal_ux_ports[BOARD_CAN_MAX_BUSES];
 
-/* Address of SLOT on BUS_NAME in namespace NS (may be NULL or ""). */
+/* Append SRC to BUF of CAP bytes holding *POS characters, keeping one byte
+ * for the terminating NUL; false (BUF unchanged) when it does not fit. */
+static bool hal_ux_put(char *buf, size_t cap, size_t *pos, const char *src)
+{
+    size_t n = strlen(src);
+    if (n >= (cap - *pos)) {
+        return false;
+    }
+    memcpy(&buf[*pos], src, n);
+    *pos += n;
+    buf[*pos] = '\0';
+    return true;
+}
+
+/* Append V in decimal (no stdio in the backend). */
+static bool hal_ux_put_u32(char *buf, size_t cap, size_t *pos, uint32_t v)
+{
+    static const char digits[] = "0123456789";
+    char text[11]; /* 4294967295 and the NUL */
+    uint32_t i = 10u;
+    uint32_t rest = v;
+    text[10] = '\0';
+    do {
+        i--;
+        text[i] = digits[rest % 10u];
+        rest /= 10u;
+    } while ((rest != 0u) && (i > 0u));
+    return hal_ux_put(buf, cap, pos, &text[i]);
+}
+
+/* Address of SLOT on BUS_NAME in namespace NS (may be NULL or ""):
+ * "\0[<ns>/]pssm-uxbus/<bus>/<slot>". */
 static hal_status_t hal_ux_address(const char *ns, const char *bus_name, uint32_t slot,
                                    struct sockaddr_un *addr, socklen_t *len)
 {
     memset(addr, 0, sizeof(*addr));
     addr->sun_family = AF_UNIX;
-    int n;
-    if (ns != NULL && ns[0] != '\0') {
-        n = snprintf(&addr->sun_path[1], sizeof(addr->sun_path) - 1u, "%s/pssm-uxbus/%s/%u", ns,
-                     bus_name, slot);
-    } else {
-        n = snprintf(&addr->sun_path[1], sizeof(addr->sun_path) - 1u, "pssm-uxbus/%s/%u", bus_name,
-                     slot);
+    char *path = &addr->sun_path[1];
+    const size_t cap = sizeof(addr->sun_path) - 1u;
+    size_t n = 0u;
+    bool ok = true;
+    if ((ns != NULL) && (ns[0] != '\0')) {
+        ok = hal_ux_put(path, cap, &n, ns) && hal_ux_put(path, cap, &n, "/");
     }
-    if (n <= 0 || (size_t)n >= sizeof(addr->sun_path) - 1u) {
+    ok = ok && hal_ux_put(path, cap, &n, "pssm-uxbus/") && hal_ux_put(path, cap, &n, bus_name) &&
+         hal_ux_put(path, cap, &n, "/") && hal_ux_put_u32(path, cap, &n, slot);
+    if (!ok) {
         return HAL_E_INVAL;
     }
-    *len = (socklen_t)(offsetof(struct sockaddr_un, sun_path) + 1u + (size_t)n);
+    *len = (socklen_t)(offsetof(struct sockaddr_un, sun_path) + 1u + n);
     return HAL_OK;
 }
 
@@ -100,8 +132,8 @@ hal_status_t hal_can_uxbus_address(const char *bus_name, uint32_t slot, struct s
                                    socklen_t *len)
 {
     const char *ns = hal_ux_namespace();
-    if (ns == NULL || bus_name == NULL || addr == NULL || len == NULL ||
-        slot >= HAL_UXBUS_MAX_SLOTS) {
+    if ((ns == NULL) || (bus_name == NULL) || (addr == NULL) || (len == NULL) ||
+        (slot >= HAL_UXBUS_MAX_SLOTS)) {
         return HAL_E_INVAL;
     }
     return hal_ux_address(ns, bus_name, slot, addr, len);
@@ -185,7 +217,7 @@ static void hal_ux_connect(hal_ux_port_t *p, uint32_t slot, uint8_t hello_type)
 {
     struct sockaddr_un a;
     socklen_t alen;
-    if (slot == p->slot || hal_ux_address(p->ns, p->name, slot, &a, &alen) != HAL_OK) {
+    if ((slot == p->slot) || (hal_ux_address(p->ns, p->name, slot, &a, &alen) != HAL_OK)) {
         return;
     }
     hal_ux_close_fd(&p->out_fd[slot]);
@@ -235,14 +267,14 @@ typedef enum { UX_REC_FRAME, UX_REC_CONTROL, UX_REC_MALFORMED, UX_REC_EMPTY } ha
 
 static void hal_ux_hello(hal_ux_port_t *p, uint32_t idx, const hal_uxbus_hello_t *h)
 {
-    if (h->slot >= HAL_UXBUS_MAX_SLOTS || h->slot == p->slot) {
+    if ((h->slot >= HAL_UXBUS_MAX_SLOTS) || (h->slot == p->slot)) {
         return;
     }
     p->in_slot[idx] = h->slot;
     /* JOIN: (re)connect, the old link may lead to a dead owner of that slot.
      * REPLY: connect only when missing, so that hellos never ping-pong. */
-    int join = (h->type == HAL_UXBUS_HELLO_JOIN);
-    int reply_missing = (h->type == HAL_UXBUS_HELLO_REPLY && p->out_fd[h->slot] < 0);
+    bool join = (h->type == HAL_UXBUS_HELLO_JOIN);
+    bool reply_missing = (h->type == HAL_UXBUS_HELLO_REPLY) && (p->out_fd[h->slot] < 0);
     if (join || reply_missing) {
         hal_ux_connect(p, h->slot, HAL_UXBUS_HELLO_REPLY);
     }
@@ -261,7 +293,7 @@ static hal_ux_rec_t hal_ux_read_rec(hal_ux_port_t *p, uint32_t idx, hal_can_fram
     msg.msg_control = cbuf;
     msg.msg_controllen = sizeof(cbuf);
     ssize_t n = recvmsg(p->in_fd[idx], &msg, MSG_DONTWAIT);
-    if (n < 0 && (errno == EAGAIN || errno == EWOULDBLOCK || errno == EINTR)) {
+    if ((n < 0) && ((errno == EAGAIN) || (errno == EWOULDBLOCK) || (errno == EINTR))) {
         return UX_REC_EMPTY;
     }
     if (n <= 0) {
@@ -291,9 +323,9 @@ static hal_ux_rec_t hal_ux_read_rec(hal_ux_port_t *p, uint32_t idx, hal_can_fram
     if ((size_t)n == sizeof(hal_uxbus_hello_t)) {
         hal_uxbus_hello_t h;
         memcpy(&h, buf, sizeof(h));
-        if (h.magic[0] == HAL_UXBUS_MAGIC0 && h.magic[1] == HAL_UXBUS_MAGIC1 &&
-            h.magic[2] == HAL_UXBUS_MAGIC2 && h.magic[3] == HAL_UXBUS_MAGIC3 &&
-            h.version == HAL_UXBUS_VERSION) {
+        if ((h.magic[0] == HAL_UXBUS_MAGIC0) && (h.magic[1] == HAL_UXBUS_MAGIC1) &&
+            (h.magic[2] == HAL_UXBUS_MAGIC2) && (h.magic[3] == HAL_UXBUS_MAGIC3) &&
+            (h.version == HAL_UXBUS_VERSION)) {
             hal_ux_hello(p, idx, &h);
             return UX_REC_CONTROL;
         }
@@ -307,7 +339,7 @@ static hal_status_t hal_ux_read_any(hal_ux_port_t *p, hal_can_frame_t *frame, ui
     for (uint32_t pass = 0u; pass < 2u; pass++) {
         for (uint32_t k = 0u; k <= HAL_UXBUS_MAX_SLOTS; k++) {
             uint32_t idx = p->cur;
-            if (p->in_fd[idx] >= 0 && p->burst < HAL_UXBUS_BURST) {
+            if ((p->in_fd[idx] >= 0) && (p->burst < HAL_UXBUS_BURST)) {
                 for (uint32_t c = 0u; c < HAL_UXBUS_CTRL_BUDGET; c++) {
                     hal_ux_rec_t r = hal_ux_read_rec(p, idx, frame);
                     if (r == UX_REC_FRAME) {
@@ -317,7 +349,7 @@ static hal_status_t hal_ux_read_any(hal_ux_port_t *p, hal_can_frame_t *frame, ui
                     if (r == UX_REC_MALFORMED) {
                         (*n_malformed)++;
                     }
-                    if (r == UX_REC_EMPTY || p->in_fd[idx] < 0) {
+                    if ((r == UX_REC_EMPTY) || (p->in_fd[idx] < 0)) {
                         break;
                     }
                 }
@@ -347,7 +379,7 @@ hal_status_t hal_can_impl_start(hal_can_bus_t bus)
         }
     }
     for (uint32_t s = 0u; s < HAL_UXBUS_MAX_SLOTS; s++) {
-        if (s != p->slot && p->out_fd[s] < 0) {
+        if ((s != p->slot) && (p->out_fd[s] < 0)) {
             hal_ux_connect(p, s, HAL_UXBUS_HELLO_JOIN);
         }
     }
@@ -370,7 +402,7 @@ hal_status_t hal_can_impl_send(hal_can_bus_t bus, const hal_can_frame_t *frame,
         if (n == (ssize_t)sizeof(cf)) {
             continue;
         }
-        if (n < 0 && (errno == EAGAIN || errno == EWOULDBLOCK || errno == ENOBUFS)) {
+        if ((n < 0) && ((errno == EAGAIN) || (errno == EWOULDBLOCK) || (errno == ENOBUFS))) {
             drops++; /* that peer's queue is full */
         } else {
             hal_ux_close_fd(&p->out_fd[s]); /* EPIPE, ECONNRESET: the peer is gone */
@@ -390,10 +422,12 @@ hal_status_t hal_can_impl_wait(hal_can_bus_t bus, uint64_t timeout_ns)
     const hal_ux_port_t *p = &hal_ux_ports[bus];
     int fds[HAL_UXBUS_MAX_SLOTS + 1u];
     uint32_t n = 0u;
-    fds[n++] = p->listen_fd;
+    fds[n] = p->listen_fd;
+    n++;
     for (uint32_t i = 0u; i < HAL_UXBUS_MAX_SLOTS; i++) {
         if (p->in_fd[i] >= 0) {
-            fds[n++] = p->in_fd[i];
+            fds[n] = p->in_fd[i];
+            n++;
         }
     }
     return hal_posix_wait_readable(fds, n, timeout_ns);

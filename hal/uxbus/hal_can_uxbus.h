@@ -21,10 +21,10 @@
  * that parallel test runs do not share buses. */
 #define HAL_UXBUS_NAMESPACE_ENV "PSSM_UXBUS_NAMESPACE"
 
-#define HAL_UXBUS_MAGIC0      'P'
-#define HAL_UXBUS_MAGIC1      'X'
-#define HAL_UXBUS_MAGIC2      'U'
-#define HAL_UXBUS_MAGIC3      'B'
+#define HAL_UXBUS_MAGIC0      0x50u /* 'P' (unsigned: compared with uint8_t bytes) */
+#define HAL_UXBUS_MAGIC1      0x58u /* 'X' */
+#define HAL_UXBUS_MAGIC2      0x55u /* 'U' */
+#define HAL_UXBUS_MAGIC3      0x42u /* 'B' */
 #define HAL_UXBUS_VERSION     1u
 #define HAL_UXBUS_HELLO_JOIN  1u /* sender just started: (re)connect to it */
 #define HAL_UXBUS_HELLO_REPLY 2u /* sender answers a JOIN: connect if not yet */
