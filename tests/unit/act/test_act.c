@@ -364,12 +364,13 @@ static void test_abfcu_pump_and_shutoff(void **st)
     assert_true(o.wf_total_kgps < 1e-6);
 }
 
-/* Exact ZOH poles of the sampled loop (first-order spool lag tau, valve
- * integrator with gain K, current held over T): the characteristic
- * polynomial of [[1 - b0, b1], [-(1 - a), a]]. */
-static double loop_pole_mag(double K, double T, double tau)
+/* Exact ZOH poles of the sampled loop (first-order spool lag tau_s, valve
+ * integrator with gain K = gain_per_s, current held over T = hold_s): the
+ * characteristic polynomial of [[1 - b0, b1], [-(1 - a), a]]. */
+static double loop_pole_mag(double gain_per_s, double hold_s, double tau_s)
 {
-    double a = exp(-T / tau), b1 = K * tau * (1.0 - a), b0 = K * (T - tau * (1.0 - a));
+    double a = exp(-hold_s / tau_s), b1 = gain_per_s * tau_s * (1.0 - a),
+           b0 = gain_per_s * (hold_s - tau_s * (1.0 - a));
     double tr = 1.0 - b0 + a, det = (1.0 - b0) * a + b1 * (1.0 - a);
     double complex d = csqrt(tr * tr - 4.0 * det);
     return fmax(cabs((tr + d) / 2.0), cabs((tr - d) / 2.0));
@@ -439,17 +440,17 @@ static void test_fig3_reheat_loop_70_vs_140(void **st)
     fig3_metrics_t m70 = fig3_measure(&tr_a, 2), m140 = fig3_measure(&tr_b, 1);
     mdl_abfcu_params_t p;
     mdl_abfcu_params_default(&p);
-    double K = ACT_CASE_KP_ABFCU_MA_PER_M * p.valve[0].q_rated_m3ps /
-               (p.valve[0].i_rated_ma * p.valve[0].area_m2);
-    double z70 = loop_pole_mag(K, 2.0 * DT, p.valve[0].tau_sv_s);
-    double z140 = loop_pole_mag(K, DT, p.valve[0].tau_sv_s);
-    printf("fig3: K = %.1f 1/s, |z| 70 Hz = %.3f, 140 Hz = %.3f\n", K, z70, z140);
+    double gain_per_s = ACT_CASE_KP_ABFCU_MA_PER_M * p.valve[0].q_rated_m3ps /
+                        (p.valve[0].i_rated_ma * p.valve[0].area_m2);
+    double z70 = loop_pole_mag(gain_per_s, 2.0 * DT, p.valve[0].tau_sv_s);
+    double z140 = loop_pole_mag(gain_per_s, DT, p.valve[0].tau_sv_s);
+    printf("fig3: K = %.1f 1/s, |z| 70 Hz = %.3f, 140 Hz = %.3f\n", gain_per_s, z70, z140);
     printf("fig3 70 Hz : overshoot %.2f, env ratio %.2f, growth/sample %.3f, tail rms %.3f mm\n",
            m70.overshoot, m70.env_ratio, m70.growth_per_sample, m70.rms_tail * 1e3);
     printf("fig3 140 Hz: overshoot %.3f, settle(2%%) %.1f ms, env ratio %.2g, tail rms %.2g mm\n",
            m140.overshoot, m140.settle_s * 1e3, m140.env_ratio, m140.rms_tail * 1e3);
     /* the model's loop gain is the documented 160 1/s */
-    assert_float_equal(K, 160.0, 1e-9);
+    assert_float_equal(gain_per_s, 160.0, 1e-9);
     /* theory: unstable at 70 Hz, well inside the unit circle at 140 Hz */
     assert_true(z70 > 1.05);
     assert_true(z140 < 0.35);

@@ -62,41 +62,41 @@ static void test_prng_reference_and_normal(void **st)
     assert_float_equal(var, 1.0, 0.02);
 }
 
-static mdl_sens_params_t P;
-static mdl_sens_state_t S, S2;
-static mdl_sens_out_t O, O2;
+static mdl_sens_params_t sens_params;
+static mdl_sens_state_t sens_state, ref_state;
+static mdl_sens_out_t sens_out, ref_out;
 
 static void run(mdl_sens_state_t *s, const mdl_sens_in_t *in, mdl_sens_out_t *o, int n)
 {
     for (int k = 0; k < n; k++) {
-        assert_int_equal(mdl_sens_step(s, &P, in, o, DT), MDL_SENS_OK);
+        assert_int_equal(mdl_sens_step(s, &sens_params, in, o, DT), MDL_SENS_OK);
     }
 }
 
 static void test_seed_reproduces_noise(void **st)
 {
     (void)st;
-    mdl_sens_params_default(&P);
+    mdl_sens_params_default(&sens_params);
     mdl_sens_in_t in = nominal_in();
     static double a[500][MDL_SENS_NCHAN], b[500][MDL_SENS_NCHAN];
-    assert_int_equal(mdl_sens_init(&S, &P, 42u), MDL_SENS_OK);
-    assert_int_equal(mdl_sens_init(&S2, &P, 42u), MDL_SENS_OK);
+    assert_int_equal(mdl_sens_init(&sens_state, &sens_params, 42u), MDL_SENS_OK);
+    assert_int_equal(mdl_sens_init(&ref_state, &sens_params, 42u), MDL_SENS_OK);
     for (int k = 0; k < 500; k++) {
         in.tbt_k = 1200.0 + 100.0 * sin(k * 0.05);
-        run(&S, &in, &O, 1);
-        run(&S2, &in, &O2, 1);
-        memcpy(a[k], O.reading, sizeof O.reading);
-        memcpy(b[k], O2.reading, sizeof O2.reading);
+        run(&sens_state, &in, &sens_out, 1);
+        run(&ref_state, &in, &ref_out, 1);
+        memcpy(a[k], sens_out.reading, sizeof sens_out.reading);
+        memcpy(b[k], ref_out.reading, sizeof ref_out.reading);
     }
     assert_memory_equal(a, b, sizeof a); /* same seed: bit for bit */
-    assert_int_equal(mdl_sens_init(&S2, &P, 43u), MDL_SENS_OK);
+    assert_int_equal(mdl_sens_init(&ref_state, &sens_params, 43u), MDL_SENS_OK);
     in = nominal_in();
     int differ = 0;
     for (int k = 0; k < 500; k++) {
         in.tbt_k = 1200.0 + 100.0 * sin(k * 0.05);
-        run(&S2, &in, &O2, 1);
+        run(&ref_state, &in, &ref_out, 1);
         for (int c = 0; c < MDL_SENS_NCHAN; c++) {
-            differ += (O2.reading[c] != a[k][c]);
+            differ += (ref_out.reading[c] != a[k][c]);
         }
     }
     /* a different seed changes the noisy readings (most of them) */
@@ -106,37 +106,37 @@ static void test_seed_reproduces_noise(void **st)
 static void test_lag_range_resolution_noise(void **st)
 {
     (void)st;
-    mdl_sens_params_default(&P);
-    mdl_sens_params_t q = P;
+    mdl_sens_params_default(&sens_params);
+    mdl_sens_params_t q = sens_params;
     /* noise-free lag: exact first-order response at its documented tau */
-    P.ch[MDL_SENS_P1].noise_sd = 0.0;
-    P.ch[MDL_SENS_P1].res = 0.0;
+    sens_params.ch[MDL_SENS_P1].noise_sd = 0.0;
+    sens_params.ch[MDL_SENS_P1].res = 0.0;
     mdl_sens_in_t in = nominal_in();
     in.p1_pa = 50e3;
-    assert_int_equal(mdl_sens_init(&S, &P, 1u), MDL_SENS_OK);
-    run(&S, &in, &O, 1);
-    assert_float_equal(O.reading[MDL_SENS_P1], 50e3, 1e-9); /* primed on first input */
+    assert_int_equal(mdl_sens_init(&sens_state, &sens_params, 1u), MDL_SENS_OK);
+    run(&sens_state, &in, &sens_out, 1);
+    assert_float_equal(sens_out.reading[MDL_SENS_P1], 50e3, 1e-9); /* primed on first input */
     in.p1_pa = 100e3;
-    int n_tau = (int)(P.ch[MDL_SENS_P1].tau_s / DT + 0.5); /* 0.02 s = 2.8 frames -> 3 */
-    run(&S, &in, &O, n_tau);
-    double expect = 100e3 - 50e3 * exp(-n_tau * DT / P.ch[MDL_SENS_P1].tau_s);
-    assert_float_equal(O.reading[MDL_SENS_P1], expect, 1e-6);
-    run(&S, &in, &O, 140);
-    assert_float_equal(O.reading[MDL_SENS_P1], 100e3, 1e-3);
+    int n_tau = (int)(sens_params.ch[MDL_SENS_P1].tau_s / DT + 0.5); /* 0.02 s = 2.8 frames -> 3 */
+    run(&sens_state, &in, &sens_out, n_tau);
+    double expect = 100e3 - 50e3 * exp(-n_tau * DT / sens_params.ch[MDL_SENS_P1].tau_s);
+    assert_float_equal(sens_out.reading[MDL_SENS_P1], expect, 1e-6);
+    run(&sens_state, &in, &sens_out, 140);
+    assert_float_equal(sens_out.reading[MDL_SENS_P1], 100e3, 1e-3);
     /* range clamp */
     in.p1_pa = 500e3;
-    run(&S, &in, &O, 140);
-    assert_float_equal(O.reading[MDL_SENS_P1], P.ch[MDL_SENS_P1].max, 1e-9);
+    run(&sens_state, &in, &sens_out, 140);
+    assert_float_equal(sens_out.reading[MDL_SENS_P1], sens_params.ch[MDL_SENS_P1].max, 1e-9);
     /* resolution and noise statistics (defaults) */
-    P = q;
+    sens_params = q;
     in = nominal_in();
-    assert_int_equal(mdl_sens_init(&S, &P, 7u), MDL_SENS_OK);
+    assert_int_equal(mdl_sens_init(&sens_state, &sens_params, 7u), MDL_SENS_OK);
     double s1 = 0.0, s2 = 0.0;
     const int n = 20000;
     for (int k = 0; k < n; k++) {
-        run(&S, &in, &O, 1);
-        double r = O.reading[MDL_SENS_P3];
-        double m = r / P.ch[MDL_SENS_P3].res;
+        run(&sens_state, &in, &sens_out, 1);
+        double r = sens_out.reading[MDL_SENS_P3];
+        double m = r / sens_params.ch[MDL_SENS_P3].res;
         assert_float_equal(m, floor(m + 0.5), 1e-9); /* multiple of 500 Pa */
         s1 += r;
         s2 += r * r;
@@ -153,10 +153,10 @@ static void test_lag_range_resolution_noise(void **st)
 static void test_all_lanes_time_constants(void **st)
 {
     (void)st;
-    mdl_sens_params_default(&P);
+    mdl_sens_params_default(&sens_params);
     for (int c = 0; c < MDL_SENS_NCHAN; c++) {
-        P.ch[c].noise_sd = 0.0;
-        P.ch[c].res = 0.0;
+        sens_params.ch[c].noise_sd = 0.0;
+        sens_params.ch[c].res = 0.0;
     }
     mdl_sens_in_t lo = nominal_in(), hi;
     double *lo_v[MDL_SENS_NCHAN] = {&lo.n1_rpm,
@@ -180,29 +180,30 @@ static void test_all_lanes_time_constants(void **st)
                                     &lo.lvdt_vigv_frac,
                                     &lo.lvdt_noz_frac};
     for (int c = 0; c < MDL_SENS_NCHAN; c++) {
-        const mdl_sens_chan_params_t *ch = &P.ch[c];
+        const mdl_sens_chan_params_t *ch = &sens_params.ch[c];
         *lo_v[c] = ch->min + 0.25 * (ch->max - ch->min);
     }
     hi = lo;
     double *hi_v[MDL_SENS_NCHAN];
     for (int c = 0; c < MDL_SENS_NCHAN; c++) {
         hi_v[c] = (double *)((char *)&hi + ((char *)lo_v[c] - (char *)&lo));
-        *hi_v[c] = P.ch[c].min + 0.5 * (P.ch[c].max - P.ch[c].min);
+        *hi_v[c] = sens_params.ch[c].min + 0.5 * (sens_params.ch[c].max - sens_params.ch[c].min);
     }
     for (int div = 1; div <= 2; div++) {
         double dt = div * DT;
-        assert_int_equal(mdl_sens_init(&S, &P, 11u), MDL_SENS_OK);
-        assert_int_equal(mdl_sens_step(&S, &P, &lo, &O, dt), MDL_SENS_OK);
+        assert_int_equal(mdl_sens_init(&sens_state, &sens_params, 11u), MDL_SENS_OK);
+        assert_int_equal(mdl_sens_step(&sens_state, &sens_params, &lo, &sens_out, dt), MDL_SENS_OK);
         for (int k = 1; k <= 30; k++) {
-            assert_int_equal(mdl_sens_step(&S, &P, &hi, &O, dt), MDL_SENS_OK);
+            assert_int_equal(mdl_sens_step(&sens_state, &sens_params, &hi, &sens_out, dt),
+                             MDL_SENS_OK);
             for (int c = 0; c < MDL_SENS_NCHAN; c++) {
-                const mdl_sens_chan_params_t *ch = &P.ch[c];
+                const mdl_sens_chan_params_t *ch = &sens_params.ch[c];
                 double span = ch->max - ch->min;
                 double y = *hi_v[c] - (*hi_v[c] - *lo_v[c]) * exp(-k * dt / ch->tau_s);
                 if (ch->is_speed) {
-                    assert_float_equal(O.reading[c], mdl_sens_speed_quantise(ch, y), 1e-6);
+                    assert_float_equal(sens_out.reading[c], mdl_sens_speed_quantise(ch, y), 1e-6);
                 } else {
-                    assert_float_equal(O.reading[c], y, 1e-9 * span);
+                    assert_float_equal(sens_out.reading[c], y, 1e-9 * span);
                 }
             }
         }
@@ -212,8 +213,8 @@ static void test_all_lanes_time_constants(void **st)
 static void test_speed_probe_quantisation(void **st)
 {
     (void)st;
-    mdl_sens_params_default(&P);
-    const mdl_sens_chan_params_t *c = &P.ch[MDL_SENS_N2_A];
+    mdl_sens_params_default(&sens_params);
+    const mdl_sens_chan_params_t *c = &sens_params.ch[MDL_SENS_N2_A];
     /* period law: 60 teeth, 20 MHz timer */
     double r = mdl_sens_speed_quantise(c, 17000.0);
     double counts = floor(20e6 * 60.0 / (60.0 * 17000.0) + 0.5);
@@ -228,10 +229,10 @@ static void test_speed_probe_quantisation(void **st)
     assert_true(mdl_sens_speed_quantise(c, 0.0) == 0.0);
     /* in the channel: readings take only quantised values */
     mdl_sens_in_t in = nominal_in();
-    assert_int_equal(mdl_sens_init(&S, &P, 3u), MDL_SENS_OK);
+    assert_int_equal(mdl_sens_init(&sens_state, &sens_params, 3u), MDL_SENS_OK);
     for (int k = 0; k < 200; k++) {
-        run(&S, &in, &O, 1);
-        double v = O.reading[MDL_SENS_N2_A];
+        run(&sens_state, &in, &sens_out, 1);
+        double v = sens_out.reading[MDL_SENS_N2_A];
         double cn = 20e6 * 60.0 / (60.0 * v);
         assert_float_equal(cn, floor(cn + 0.5), 1e-6);
         assert_true(fabs(v - 15000.0) < 20.0);
@@ -243,25 +244,28 @@ static void test_speed_probe_quantisation(void **st)
 static void test_failure_modes_per_lane(void **st)
 {
     (void)st;
-    mdl_sens_params_default(&P);
+    mdl_sens_params_default(&sens_params);
     mdl_sens_in_t in = nominal_in();
-    const int A = MDL_SENS_TBT_A, B = MDL_SENS_TBT_B;
-    const mdl_sens_chan_params_t *c = &P.ch[A];
+    const int lane_a = MDL_SENS_TBT_A, lane_b = MDL_SENS_TBT_B;
+    const mdl_sens_chan_params_t *c = &sens_params.ch[lane_a];
     for (int mode = MDL_SENS_FAIL_OPEN; mode < MDL_SENS_FAIL_COUNT; mode++) {
-        assert_int_equal(mdl_sens_init(&S, &P, 99u), MDL_SENS_OK);
-        assert_int_equal(mdl_sens_init(&S2, &P, 99u), MDL_SENS_OK); /* healthy reference */
-        run(&S, &in, &O, 50);
-        run(&S2, &in, &O2, 50);
-        double before = O.reading[A];
-        assert_int_equal(mdl_sens_set_fail(&S, A, (mdl_sens_fail_t)mode, 0.0), MDL_SENS_OK);
+        assert_int_equal(mdl_sens_init(&sens_state, &sens_params, 99u), MDL_SENS_OK);
+        assert_int_equal(mdl_sens_init(&ref_state, &sens_params, 99u),
+                         MDL_SENS_OK); /* healthy reference */
+        run(&sens_state, &in, &sens_out, 50);
+        run(&ref_state, &in, &ref_out, 50);
+        double before = sens_out.reading[lane_a];
+        assert_int_equal(mdl_sens_set_fail(&sens_state, lane_a, (mdl_sens_fail_t)mode, 0.0),
+                         MDL_SENS_OK);
         int n_open = 0, n = 2000;
         double s1 = 0.0, s2 = 0.0;
         for (int k = 1; k <= n; k++) {
             in.tbt_k = 1200.0 + 0.01 * k; /* slow ramp: 20 K over the run */
-            run(&S, &in, &O, 1);
-            run(&S2, &in, &O2, 1);
-            double r = O.reading[A], h = O2.reading[A];
-            assert_true(O.reading[B] == O2.reading[B]); /* other lane untouched */
+            run(&sens_state, &in, &sens_out, 1);
+            run(&ref_state, &in, &ref_out, 1);
+            double r = sens_out.reading[lane_a], h = ref_out.reading[lane_a];
+            assert_true(sens_out.reading[lane_b] ==
+                        ref_out.reading[lane_b]); /* other lane untouched */
             switch (mode) {
             case MDL_SENS_FAIL_OPEN:
                 assert_true(r == c->open_value);
@@ -296,7 +300,8 @@ static void test_failure_modes_per_lane(void **st)
             }
         }
         if (mode == MDL_SENS_FAIL_DRIFT) {
-            assert_true(O.reading[A] - O2.reading[A] > 0.9 * c->drift_per_s * n * DT);
+            assert_true(sens_out.reading[lane_a] - ref_out.reading[lane_a] >
+                        0.9 * c->drift_per_s * n * DT);
         }
         if (mode == MDL_SENS_FAIL_NOISE_BURST) {
             double sd = sqrt(s2 / n - (s1 / n) * (s1 / n));
@@ -308,10 +313,11 @@ static void test_failure_modes_per_lane(void **st)
             assert_float_equal(frac, c->intermittent_p, 0.04);
         }
         /* clearing the failure returns the lane to the healthy reading */
-        assert_int_equal(mdl_sens_set_fail(&S, A, MDL_SENS_FAIL_NONE, 0.0), MDL_SENS_OK);
-        run(&S, &in, &O, 1);
-        run(&S2, &in, &O2, 1);
-        assert_true(O.reading[A] == O2.reading[A]);
+        assert_int_equal(mdl_sens_set_fail(&sens_state, lane_a, MDL_SENS_FAIL_NONE, 0.0),
+                         MDL_SENS_OK);
+        run(&sens_state, &in, &sens_out, 1);
+        run(&ref_state, &in, &ref_out, 1);
+        assert_true(sens_out.reading[lane_a] == ref_out.reading[lane_a]);
         in = nominal_in();
     }
 }
@@ -319,57 +325,58 @@ static void test_failure_modes_per_lane(void **st)
 static void test_failure_readings_by_type(void **st)
 {
     (void)st;
-    mdl_sens_params_default(&P);
+    mdl_sens_params_default(&sens_params);
     mdl_sens_in_t in = nominal_in();
-    assert_int_equal(mdl_sens_init(&S, &P, 5u), MDL_SENS_OK);
-    run(&S, &in, &O, 10);
+    assert_int_equal(mdl_sens_init(&sens_state, &sens_params, 5u), MDL_SENS_OK);
+    run(&sens_state, &in, &sens_out, 10);
     /* speed probe open / short: no pulses, 0 rpm */
-    mdl_sens_set_fail(&S, MDL_SENS_N1_A, MDL_SENS_FAIL_OPEN, 0.0);
-    mdl_sens_set_fail(&S, MDL_SENS_N2_B, MDL_SENS_FAIL_SHORT, 0.0);
+    mdl_sens_set_fail(&sens_state, MDL_SENS_N1_A, MDL_SENS_FAIL_OPEN, 0.0);
+    mdl_sens_set_fail(&sens_state, MDL_SENS_N2_B, MDL_SENS_FAIL_SHORT, 0.0);
     /* oil thermocouple: open circuit upscale, short reads the junction */
-    mdl_sens_set_fail(&S, MDL_SENS_TOIL, MDL_SENS_FAIL_OPEN, 0.0);
-    mdl_sens_set_fail(&S, MDL_SENS_POIL, MDL_SENS_FAIL_SHORT, 0.0);
+    mdl_sens_set_fail(&sens_state, MDL_SENS_TOIL, MDL_SENS_FAIL_OPEN, 0.0);
+    mdl_sens_set_fail(&sens_state, MDL_SENS_POIL, MDL_SENS_FAIL_SHORT, 0.0);
     /* drift with an explicit rate: -1000 Pa/s on P3 */
-    mdl_sens_set_fail(&S, MDL_SENS_P3, MDL_SENS_FAIL_DRIFT, -1000.0);
-    mdl_sens_set_fail(&S, MDL_SENS_LVDT_NOZ, MDL_SENS_FAIL_OPEN, 0.0);
-    run(&S, &in, &O, 140);
-    assert_true(O.reading[MDL_SENS_N1_A] == 0.0);
-    assert_true(O.reading[MDL_SENS_N2_B] == 0.0);
-    assert_true(O.reading[MDL_SENS_N1_B] > 8900.0);
-    assert_true(O.reading[MDL_SENS_TOIL] == 472.0);
-    assert_true(O.reading[MDL_SENS_POIL] == 1.1e6);
-    assert_float_equal(O.reading[MDL_SENS_P3], 2.0e6 - 1000.0, 4000.0);
-    assert_float_equal(O.reading[MDL_SENS_LVDT_NOZ], -0.1, 1e-12);
-    mdl_sens_set_fail(&S, MDL_SENS_TOIL, MDL_SENS_FAIL_SHORT, 0.0);
-    run(&S, &in, &O, 1);
-    assert_true(O.reading[MDL_SENS_TOIL] == 288.0);
+    mdl_sens_set_fail(&sens_state, MDL_SENS_P3, MDL_SENS_FAIL_DRIFT, -1000.0);
+    mdl_sens_set_fail(&sens_state, MDL_SENS_LVDT_NOZ, MDL_SENS_FAIL_OPEN, 0.0);
+    run(&sens_state, &in, &sens_out, 140);
+    assert_true(sens_out.reading[MDL_SENS_N1_A] == 0.0);
+    assert_true(sens_out.reading[MDL_SENS_N2_B] == 0.0);
+    assert_true(sens_out.reading[MDL_SENS_N1_B] > 8900.0);
+    assert_true(sens_out.reading[MDL_SENS_TOIL] == 472.0);
+    assert_true(sens_out.reading[MDL_SENS_POIL] == 1.1e6);
+    assert_float_equal(sens_out.reading[MDL_SENS_P3], 2.0e6 - 1000.0, 4000.0);
+    assert_float_equal(sens_out.reading[MDL_SENS_LVDT_NOZ], -0.1, 1e-12);
+    mdl_sens_set_fail(&sens_state, MDL_SENS_TOIL, MDL_SENS_FAIL_SHORT, 0.0);
+    run(&sens_state, &in, &sens_out, 1);
+    assert_true(sens_out.reading[MDL_SENS_TOIL] == 288.0);
 }
 
 static void test_bad_input(void **st)
 {
     (void)st;
-    mdl_sens_params_default(&P);
+    mdl_sens_params_default(&sens_params);
     mdl_sens_in_t in = nominal_in();
-    assert_int_equal(mdl_sens_init(&S, &P, 5u), MDL_SENS_OK);
+    assert_int_equal(mdl_sens_init(&sens_state, &sens_params, 5u), MDL_SENS_OK);
     in.p3_pa = NAN;
-    assert_int_equal(mdl_sens_step(&S, &P, &in, &O, DT), MDL_SENS_EINPUT);
+    assert_int_equal(mdl_sens_step(&sens_state, &sens_params, &in, &sens_out, DT), MDL_SENS_EINPUT);
     in = nominal_in();
-    assert_int_equal(mdl_sens_step(&S, &P, &in, &O, 0.0), MDL_SENS_EDT);
-    assert_int_equal(mdl_sens_step(&S, &P, &in, &O, NAN), MDL_SENS_EDT);
-    assert_int_equal(mdl_sens_set_fail(&S, MDL_SENS_NCHAN, MDL_SENS_FAIL_OPEN, 0.0),
+    assert_int_equal(mdl_sens_step(&sens_state, &sens_params, &in, &sens_out, 0.0), MDL_SENS_EDT);
+    assert_int_equal(mdl_sens_step(&sens_state, &sens_params, &in, &sens_out, NAN), MDL_SENS_EDT);
+    assert_int_equal(mdl_sens_set_fail(&sens_state, MDL_SENS_NCHAN, MDL_SENS_FAIL_OPEN, 0.0),
                      MDL_SENS_EINPUT);
-    assert_int_equal(mdl_sens_set_fail(&S, -1, MDL_SENS_FAIL_OPEN, 0.0), MDL_SENS_EINPUT);
-    assert_int_equal(mdl_sens_set_fail(&S, 0, MDL_SENS_FAIL_COUNT, 0.0), MDL_SENS_EINPUT);
-    assert_int_equal(mdl_sens_set_fail(&S, 0, MDL_SENS_FAIL_DRIFT, INFINITY), MDL_SENS_EINPUT);
+    assert_int_equal(mdl_sens_set_fail(&sens_state, -1, MDL_SENS_FAIL_OPEN, 0.0), MDL_SENS_EINPUT);
+    assert_int_equal(mdl_sens_set_fail(&sens_state, 0, MDL_SENS_FAIL_COUNT, 0.0), MDL_SENS_EINPUT);
+    assert_int_equal(mdl_sens_set_fail(&sens_state, 0, MDL_SENS_FAIL_DRIFT, INFINITY),
+                     MDL_SENS_EINPUT);
     int chan = -1;
-    assert_null(mdl_sens_params_bad(&P, &chan));
-    P.ch[MDL_SENS_TBT_B].max = 500.0; /* below min */
-    assert_string_equal(mdl_sens_params_bad(&P, &chan), "min/max");
+    assert_null(mdl_sens_params_bad(&sens_params, &chan));
+    sens_params.ch[MDL_SENS_TBT_B].max = 500.0; /* below min */
+    assert_string_equal(mdl_sens_params_bad(&sens_params, &chan), "min/max");
     assert_string_equal(mdl_sens_chan_name(chan), "tbt_b");
-    assert_int_equal(mdl_sens_init(&S, &P, 1u), MDL_SENS_EPARAM);
-    mdl_sens_params_default(&P);
-    P.ch[MDL_SENS_N2_A].teeth = 0.0;
-    assert_string_equal(mdl_sens_params_bad(&P, &chan), "teeth/f_clk_hz/count_max");
+    assert_int_equal(mdl_sens_init(&sens_state, &sens_params, 1u), MDL_SENS_EPARAM);
+    mdl_sens_params_default(&sens_params);
+    sens_params.ch[MDL_SENS_N2_A].teeth = 0.0;
+    assert_string_equal(mdl_sens_params_bad(&sens_params, &chan), "teeth/f_clk_hz/count_max");
     assert_int_equal(chan, MDL_SENS_N2_A);
 }
 
