@@ -51,11 +51,12 @@ static uint64_t rng_next(void)
 
 static int64_t rng_range(int64_t lo, int64_t hi)
 {
-    uint64_t span = (uint64_t)(hi - lo) + 1u;
-    if (span == 0u) {
-        return (int64_t)rng_next();
+    /* Unsigned arithmetic: hi - lo overflows int64_t for wide signed signals. */
+    uint64_t span_m1 = (uint64_t)hi - (uint64_t)lo;
+    if (span_m1 == UINT64_MAX) {
+        return (int64_t)rng_next(); /* the whole int64 range */
     }
-    return lo + (int64_t)(rng_next() % span);
+    return (int64_t)((uint64_t)lo + (rng_next() % (span_m1 + 1u)));
 }
 
 /* Reference packer: DBC bit numbering.  Intel: bit i of the value at frame

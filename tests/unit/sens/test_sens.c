@@ -147,6 +147,33 @@ static void test_lag_range_resolution_noise(void **st)
     assert_float_equal(sd, sd_exp, 0.05 * sd_exp);
 }
 
+/* The input each analogue channel reads, in channel order (an input read by
+ * two lanes appears twice). */
+static void chan_inputs(mdl_sens_in_t *in, double *v[MDL_SENS_NCHAN])
+{
+    double *const list[MDL_SENS_NCHAN] = {&in->n1_rpm,
+                                          &in->n1_rpm,
+                                          &in->n2_rpm,
+                                          &in->n2_rpm,
+                                          &in->t1_k,
+                                          &in->p1_pa,
+                                          &in->p3_pa,
+                                          &in->pjp_pa,
+                                          &in->tbt_k,
+                                          &in->tbt_k,
+                                          &in->p_fuel_pa,
+                                          &in->p_oil_pa,
+                                          &in->t_oil_k,
+                                          &in->vib_mmps,
+                                          &in->rh_flame_frac,
+                                          &in->lvdt_mmv_frac,
+                                          &in->lvdt_rh_frac[0],
+                                          &in->lvdt_rh_frac[1],
+                                          &in->lvdt_vigv_frac,
+                                          &in->lvdt_noz_frac};
+    memcpy(v, list, sizeof(list));
+}
+
 /* Every analogue lane, noise and quantisation off: a step of a quarter of
  * the span follows 1 - exp(-t/tau) at its documented time constant, at
  * 140 Hz and (the lag coefficients are re-cached) at 70 Hz. */
@@ -159,34 +186,16 @@ static void test_all_lanes_time_constants(void **st)
         sens_params.ch[c].res = 0.0;
     }
     mdl_sens_in_t lo = nominal_in(), hi;
-    double *lo_v[MDL_SENS_NCHAN] = {&lo.n1_rpm,
-                                    &lo.n1_rpm,
-                                    &lo.n2_rpm,
-                                    &lo.n2_rpm,
-                                    &lo.t1_k,
-                                    &lo.p1_pa,
-                                    &lo.p3_pa,
-                                    &lo.pjp_pa,
-                                    &lo.tbt_k,
-                                    &lo.tbt_k,
-                                    &lo.p_fuel_pa,
-                                    &lo.p_oil_pa,
-                                    &lo.t_oil_k,
-                                    &lo.vib_mmps,
-                                    &lo.rh_flame_frac,
-                                    &lo.lvdt_mmv_frac,
-                                    &lo.lvdt_rh_frac[0],
-                                    &lo.lvdt_rh_frac[1],
-                                    &lo.lvdt_vigv_frac,
-                                    &lo.lvdt_noz_frac};
+    double *lo_v[MDL_SENS_NCHAN];
+    chan_inputs(&lo, lo_v);
     for (int c = 0; c < MDL_SENS_NCHAN; c++) {
         const mdl_sens_chan_params_t *ch = &sens_params.ch[c];
         *lo_v[c] = ch->min + 0.25 * (ch->max - ch->min);
     }
     hi = lo;
     double *hi_v[MDL_SENS_NCHAN];
+    chan_inputs(&hi, hi_v);
     for (int c = 0; c < MDL_SENS_NCHAN; c++) {
-        hi_v[c] = (double *)((char *)&hi + ((char *)lo_v[c] - (char *)&lo));
         *hi_v[c] = sens_params.ch[c].min + 0.5 * (sens_params.ch[c].max - sens_params.ch[c].min);
     }
     for (int div = 1; div <= 2; div++) {
