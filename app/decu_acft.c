@@ -155,7 +155,7 @@ uint32_t decu_acft_e2e_faults(const decu_acft_t *ac)
 
 void decu_acft_send_version(decu_acft_t *ac)
 {
-    uint8_t buf[8];
+    uint8_t buf[8] = {0};
     if (!ac->open) {
         return;
     }
@@ -176,7 +176,7 @@ static uint8_t flag(bool b)
 
 static void send_status(decu_acft_t *ac, const decu_acft_status_t *st)
 {
-    uint8_t buf[8];
+    uint8_t buf[8] = {0};
     const uint32_t faults = st->e2e_faults_engine_bus + decu_acft_e2e_faults(ac);
     struct pssm_can_decu1_status_t s; /* twin layout of DECU2_STATUS */
     (void)pssm_can_decu1_status_init(&s);

@@ -64,7 +64,7 @@ static uint16_t sat_u16(uint64_t v)
 
 static void send_version(decu_app_t *app)
 {
-    uint8_t buf[8];
+    uint8_t buf[8] = {0};
     struct pssm_can_decu_version_t v;
     (void)pssm_can_decu_version_init(&v);
     v.ver_major = decu_version.major;
@@ -83,7 +83,7 @@ static void send_version(decu_app_t *app)
 
 static void send_tm_currents(decu_app_t *app)
 {
-    uint8_t buf[8];
+    uint8_t buf[8] = {0};
     struct pssm_can_decu_tm_currents_t m;
     (void)pssm_can_decu_tm_currents_init(&m);
     m.mfmu_ma = pssm_can_decu_tm_currents_mfmu_ma_encode(app->out.mfmu_ma);
@@ -96,7 +96,7 @@ static void send_tm_currents(decu_app_t *app)
 
 static void send_exec_stats(decu_app_t *app)
 {
-    uint8_t buf[8];
+    uint8_t buf[8] = {0};
     struct pssm_can_decu_exec_stats_t s;
     (void)pssm_can_decu_exec_stats_init(&s);
     const uint16_t max13 = 8191u;
@@ -120,7 +120,7 @@ static void send_exec_stats(decu_app_t *app)
 
 static void send_sync_ack(decu_app_t *app)
 {
-    uint8_t buf[8];
+    uint8_t buf[8] = {0};
     struct pssm_can_decu_sync_ack_t a;
     (void)pssm_can_decu_sync_ack_init(&a);
     a.frame_number = app->sync_frame;

@@ -39,11 +39,14 @@ int rig_canlog_format(char *buf, size_t size, uint64_t ts_ns, const char *iface,
         buf[len] = '\0';
         return (int)len;
     }
-    const unsigned dlc = (frame->dlc > HAL_CAN_MAX_DLC) ? HAL_CAN_MAX_DLC : frame->dlc;
-    if (len + (2u * dlc) + 1u > size) {
+    size_t dlc = frame->dlc;
+    if (dlc > HAL_CAN_MAX_DLC) {
+        dlc = HAL_CAN_MAX_DLC;
+    }
+    if ((len + ((size_t)2u * dlc) + 1u) > size) {
         return -1;
     }
-    for (unsigned i = 0u; i < dlc; i++) {
+    for (size_t i = 0u; i < dlc; i++) {
         buf[len++] = hex[frame->data[i] >> 4];
         buf[len++] = hex[frame->data[i] & 0x0Fu];
     }

@@ -103,7 +103,7 @@ static int send_msg(rig_engine_t *e, uint32_t id, uint8_t *buf, int len, pssm_e2
 
 static int send_frame_inputs(rig_engine_t *e, uint64_t k)
 {
-    uint8_t buf[8];
+    uint8_t buf[8] = {0};
     struct pssm_can_eng_speeds_t s;
     (void)pssm_can_eng_speeds_init(&s);
     const double n2 = test_n2_rpm(k);

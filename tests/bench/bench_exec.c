@@ -34,7 +34,7 @@ static int cmp_u64(const void *a, const void *b)
     return (x > y) - (x < y);
 }
 
-#define MAX_SAMPLES (140u * 3600u)
+#define MAX_SAMPLES ((uint64_t)140u * 3600u)
 static uint64_t g_late[MAX_SAMPLES];
 
 int main(int argc, char **argv)
@@ -58,7 +58,7 @@ int main(int argc, char **argv)
         return 0;
     }
     if (strcmp(argv[1], "jitter") == 0) {
-        uint64_t frames = n * DECU_MINOR_HZ;
+        uint64_t frames = (uint64_t)n * (uint64_t)DECU_MINOR_HZ;
         if (frames > MAX_SAMPLES) {
             frames = MAX_SAMPLES;
         }
@@ -77,9 +77,12 @@ int main(int argc, char **argv)
         }
         qsort(g_late, frames, sizeof g_late[0], cmp_u64);
         printf("jitter_frames %llu\n", (unsigned long long)frames);
-        printf("jitter_p50_us %.1f\n", (double)g_late[frames / 2u] / 1000.0);
-        printf("jitter_p99_us %.1f\n", (double)g_late[(frames * 99u) / 100u] / 1000.0);
-        printf("jitter_p999_us %.1f\n", (double)g_late[(frames * 999u) / 1000u] / 1000.0);
+        const uint64_t i50 = frames / 2u;
+        const uint64_t i99 = (frames * 99u) / 100u;
+        const uint64_t i999 = (frames * 999u) / 1000u;
+        printf("jitter_p50_us %.1f\n", (double)g_late[i50] / 1000.0);
+        printf("jitter_p99_us %.1f\n", (double)g_late[i99] / 1000.0);
+        printf("jitter_p999_us %.1f\n", (double)g_late[i999] / 1000.0);
         printf("jitter_max_us %.1f\n", (double)g_late[frames - 1u] / 1000.0);
         printf("jitter_late_whole_frames %llu\n", (unsigned long long)missed);
         const uint64_t span = hal_time_mono_ns() - t0;

@@ -44,7 +44,7 @@ static void send(test_rig_t *r, uint32_t id, const uint8_t *buf, int len)
 
 void test_rig_send_speeds(test_rig_t *r, float n2_rpm, bool corrupt_crc)
 {
-    uint8_t buf[8];
+    uint8_t buf[8] = {0};
     struct pssm_can_eng_speeds_t s;
     (void)pssm_can_eng_speeds_init(&s);
     s.n1a_rpm = pssm_can_eng_speeds_n1a_rpm_encode(0.62f * n2_rpm);
@@ -60,7 +60,7 @@ void test_rig_send_speeds(test_rig_t *r, float n2_rpm, bool corrupt_crc)
 
 void test_rig_send_sync(test_rig_t *r, uint32_t frame, uint8_t sim_mode)
 {
-    uint8_t buf[8];
+    uint8_t buf[8] = {0};
     struct pssm_can_sim_sync_t y;
     (void)pssm_can_sim_sync_init(&y);
     y.frame_number = frame;

@@ -42,7 +42,7 @@ static void ck_send(cockpit_t *c, uint32_t id, uint8_t *buf, int len, pssm_e2e_t
 
 static void ck_send_inputs(cockpit_t *c, float pla2, bool corrupt_cmd2)
 {
-    uint8_t buf[8];
+    uint8_t buf[8] = {0};
     struct pssm_can_acft_eng_cmd_e2_t m2;
     (void)pssm_can_acft_eng_cmd_e2_init(&m2);
     m2.pla_deg = pssm_can_acft_eng_cmd_e2_pla_deg_encode(pla2);
@@ -102,7 +102,7 @@ static void run_frames(test_rig_t *rig, cockpit_t *ck, uint32_t *k, uint32_t n, 
 
 static void send_sim_control(test_rig_t *rig, pssm_e2e_tx_t *tx, bool lane_a_fail)
 {
-    uint8_t buf[8];
+    uint8_t buf[8] = {0};
     struct pssm_can_sim_control_t c;
     (void)pssm_can_sim_control_init(&c);
     c.malf_lane_a_fail = lane_a_fail ? 1u : 0u;

@@ -96,7 +96,7 @@ static void test_deadlines_exact(void **state)
     assert_int_equal(decu_exec_deadline_ns(t0, 1u) - t0, 7142857);
     assert_int_equal(decu_exec_deadline_ns(t0, 2u) - t0, 14285714);
     /* Every 140 frames is exactly one second: no drift over 10 hours. */
-    const uint64_t ten_hours = 140u * 3600u * 10u;
+    const uint64_t ten_hours = (uint64_t)140u * 3600u * 10u;
     assert_int_equal(decu_exec_deadline_ns(t0, ten_hours) - t0, 36000ull * 1000000000ull);
     /* Exact to the ns anywhere: floor(k * 1e9 / 140). */
     const uint64_t k = ten_hours + 73u;
