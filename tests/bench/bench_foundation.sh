@@ -32,8 +32,9 @@ echo "${PSSM_VM:+vm}${PSSM_VM:-native}" >"$PSSM_VM_OUT/mode"
 IN
     chmod +x "$tmp/vm/inner.sh"
     if PSSM_BUILD=$B "$ROOT/tests/vm/run-in-vm.sh" --native-if-possible --vcan 1 --timeout 300 --out "$tmp/vm" -- "$tmp/vm/inner.sh" >/dev/null 2>&1; then
-        vm_line="$(sed -n 's/^rig: .* in \([0-9.]*\) s wall, \([0-9]*\) frames\/s/\2 round trips\/s (5000 frames in \1 s, $(cat "$tmp/vm/mode"))/p' "$tmp/vm/rig.txt")"
-        vm_line=$(eval echo "\"$vm_line\"")
+        fps=$(sed -n 's/^rig: .* in \([0-9.]*\) s wall, \([0-9]*\) frames.s$/\2/p' "$tmp/vm/rig.txt")
+        wall=$(sed -n 's/^rig: .* in \([0-9.]*\) s wall, .*/\1/p' "$tmp/vm/rig.txt")
+        vm_line="$fps (5000 frames in $wall s, $(cat "$tmp/vm/mode"))"
     else
         vm_line="VM run failed"
     fi
@@ -47,7 +48,6 @@ cat <<MD
 | executive overhead per minor frame (4 empty tasks, timing on) | $(val overhead_ns_per_frame "$tmp/ov") ns, $frames_ir instructions (callgrind) |
 | real-time release lateness over ${JITTER_S} s ($(val jitter_frames "$tmp/jit") frames): p50 / p99 / p99.9 / max | $(val jitter_p50_us "$tmp/jit") / $(val jitter_p99_us "$tmp/jit") / $(val jitter_p999_us "$tmp/jit") / $(val jitter_max_us "$tmp/jit") us |
 | releases late by a whole frame or more | $(val jitter_late_whole_frames "$tmp/jit") |
-| end-of-run clock error vs. k * 1e9/140 | $(val drift_ns_over_run "$tmp/jit") ns (includes the last frame's wake-up lateness) |
 | lockstep round trips per second, UNIX-socket bus, one DECU | $(sed -n 's/^rig: .* in \([0-9.]*\) s wall, \([0-9]*\) frames\/s/\2 (50000 frames in \1 s)/p' "$tmp/rig1") |
 | lockstep round trips per second, SocketCAN vcan0 | $vm_line |
 
