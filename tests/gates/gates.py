@@ -34,6 +34,7 @@ import shutil
 import subprocess
 import sys
 import tempfile
+import time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.getcwd()
@@ -68,7 +69,14 @@ def say(msg=""):
     print(msg, flush=True)
 
 
+# Sub-makes get their BOARD/BUILD on the command line, not from the make
+# that runs `make check` (its MAKEFLAGS would carry BOARD=..., -n, jobserver).
+CLEAN_ENV = {k: v for k, v in os.environ.items()
+             if k not in ("MAKEFLAGS", "MFLAGS", "MAKELEVEL", "MAKEOVERRIDES", "BOARD", "SAN")}
+
+
 def run(cmd, **kw):
+    kw.setdefault("env", CLEAN_ENV)
     kw.setdefault("stdout", subprocess.PIPE)
     kw.setdefault("stderr", subprocess.STDOUT)
     kw.setdefault("universal_newlines", True)
@@ -729,6 +737,20 @@ def nm(path, extra=()):
     return syms
 
 
+def nm_many(objs):
+    """nm -P -A of many objects at once -> {object: [(symbol, type)]}."""
+    out = {o: [] for o in objs}
+    for i in range(0, len(objs), 200):
+        chunk = objs[i:i + 200]
+        r = run(["nm", "-P", "-A"] + chunk, stderr=subprocess.DEVNULL)
+        for line in r.stdout.splitlines():
+            head, _, rest = line.partition(": ")
+            f = rest.split()
+            if head in out and len(f) >= 2:
+                out[head].append((f[0], f[1]))
+    return out
+
+
 def source_of_obj(objdir, obj):
     r = os.path.relpath(obj, objdir)
     return r[:-2] + ".c"
@@ -779,28 +801,32 @@ def gate_borders():
         objdir = os.path.join(ROOT, o, "obj")
         if not os.path.isdir(objdir):
             continue
+        wanted = {}
         for d, _, names in os.walk(objdir):
             for name in sorted(names):
                 if not name.endswith(".o"):
                     continue
                 obj = os.path.join(d, name)
                 src = source_of_obj(objdir, obj)
-                if excluded(src):
+                if not excluded(src) and (is_fw(src) or any(src.startswith(p[0])
+                                                            for p in PREFIXES)):
+                    wanted[obj] = src
+        by_obj = nm_many(sorted(wanted))
+        for obj, src in sorted(wanted.items()):
+            syms = by_obj.get(obj, [])
+            if is_fw(src):
+                for s, t in syms:
+                    if t == "U" and s in ALLOCATOR:
+                        found.append("%s:0: borders: object %s references the allocator "
+                                     "(%s): firmware memory is static" % (src, rel(obj), s))
+            for prefix, want, allowed in PREFIXES:
+                if not src.startswith(prefix):
                     continue
-                syms = nm(obj)
-                if is_fw(src):
-                    for s, t in syms:
-                        if t == "U" and s in ALLOCATOR:
-                            found.append("%s:0: borders: object %s references the allocator "
-                                         "(%s): firmware memory is static" % (src, rel(obj), s))
-                for prefix, want, allowed in PREFIXES:
-                    if not src.startswith(prefix):
-                        continue
-                    for s, t in syms:
-                        if t in "TDBR" and not s.startswith(want) and s not in allowed:
-                            found.append("%s:0: borders: external symbol '%s' lacks the %s "
-                                         "prefix %s (make it static or rename)" %
-                                         (src, s, prefix, "/".join(want)))
+                for s, t in syms:
+                    if t in "TDBR" and not s.startswith(want) and s not in allowed:
+                        found.append("%s:0: borders: external symbol '%s' lacks the %s "
+                                     "prefix %s (make it static or rename)" %
+                                     (src, s, prefix, "/".join(want)))
         image = os.path.join(ROOT, o, "bin", "decu")
         if os.path.isfile(image):
             bad = sorted({s for s, t in nm(image) if PLANT_SYMS.match(s)})
@@ -830,7 +856,7 @@ def cmd_coverage():
             say("FAIL coverage: build of %s failed" % b)
             return 1
     tests = make_var_cov("UNIT_TESTS", cov)
-    env = dict(os.environ, CMOCKA_MESSAGE_OUTPUT="stdout", PSSM_ROOT=ROOT,
+    env = dict(CLEAN_ENV, CMOCKA_MESSAGE_OUTPUT="stdout", PSSM_ROOT=ROOT,
                PSSM_BUILD=os.path.join(ROOT, cov), PSSM_SKIP_VM="1")
     nfail = 0
     for t in tests:
@@ -885,13 +911,14 @@ def make_var_cov(var, cov):
 
 
 # ---------------------------------------------------------------------------
-def report(name, found):
+def report(name, found, t0=None):
+    took = "" if t0 is None else " (%.1f s)" % (time.monotonic() - t0)
     for f in found:
         say(f)
     if found:
-        say("FAIL %s: %d finding%s" % (name, len(found), "" if len(found) == 1 else "s"))
+        say("FAIL %s: %d finding%s%s" % (name, len(found), "" if len(found) == 1 else "s", took))
     else:
-        say("ok   %s" % name)
+        say("ok   %s%s" % (name, took))
     return not found
 
 
@@ -932,22 +959,27 @@ def main(argv):
         say(__doc__)
         return 2
     results = []
-    results.append(("format-check", report("format-check", gate_format_check())))
-    built = report("build", gate_build())
-    results.append(("build", built))
+    start = time.monotonic()
+    t0 = time.monotonic()
+    results.append(("format-check", report("format-check", gate_format_check(), t0)))
+    t0 = time.monotonic()
+    results.append(("build", report("build", gate_build(), t0)))
     db = compile_commands()
     write_db(db, os.path.join(CHECK_DIR, "compile_commands.json"))
     for name, fn in [("cppcheck", gate_cppcheck), ("misra", gate_misra), ("tidy", gate_tidy),
                      ("analyzer", gate_analyzer)]:
-        results.append((name, report(name, fn(db))))
-    results.append(("stack", report("stack", gate_stack())))
-    results.append(("borders", report("borders", gate_borders())))
+        t0 = time.monotonic()
+        results.append((name, report(name, fn(db), t0)))
+    for name, fn in [("stack", gate_stack), ("borders", gate_borders)]:
+        t0 = time.monotonic()
+        results.append((name, report(name, fn(), t0)))
     bad = [n for n, ok in results if not ok]
     say("")
+    took = time.monotonic() - start
     if bad:
-        say("make check: FAILED gates: %s" % " ".join(bad))
+        say("make check: FAILED gates: %s (%.0f s)" % (" ".join(bad), took))
         return 1
-    say("make check: all %d gates passed" % len(results))
+    say("make check: all %d gates passed (%.0f s)" % (len(results), took))
     return 0
 
 
