@@ -243,6 +243,8 @@ CPPCHECK_RE = re.compile(r"^(.+?):(\d+):(\d+): (\w+): ([\w.\-]+): (.*)$")
 
 
 def cppcheck(entries, extra, tag):
+    if not entries:
+        return []
     db = write_db(entries, os.path.join(CHECK_DIR, tag, "compile_commands.json"))
     cmd = [CPPCHECK, "--project=" + db, "--std=c11", "--library=posix", "--quiet",
            "-j%d" % JOBS, "--template=" + TEMPLATE,
@@ -265,8 +267,18 @@ def project_entries(db):
 
 def gate_cppcheck(db):
     supp = read_table("cppcheck_suppressions.txt", 2)
-    res = cppcheck(project_entries(db),
-                   ["--enable=warning,style,performance,portability"], "cppcheck")
+    enable = ["--enable=warning,style,performance,portability"]
+    res = cppcheck(project_entries(db), enable, "cppcheck")
+    # Tracked C files no board builds (tools, probes): checked on their own.
+    built = {e["file"] for e in db}
+    loose = [f for f in tracked_c() if f.endswith(".c") and f not in built]
+    if loose:
+        entries = [{"directory": ROOT, "file": f,
+                    "arguments": [CC, "-std=c11", "-D_DEFAULT_SOURCE", "-Ihal/include",
+                                  "-I" + os.path.dirname(f), "-c", f]} for f in loose]
+        res = sorted(set(res) | set(cppcheck(entries, enable, "cppcheck-loose")))
+        say("cppcheck: %d built files, %d files no board builds: %s" %
+            (len(built), len(loose), " ".join(loose[:6]) + (" ..." if len(loose) > 6 else "")))
     return ["%s:%d: cppcheck: %s: %s [%s]" % (f, l, sev, msg, i)
             for f, l, i, msg, sev in res
             if not f.startswith("/usr/") and not excluded(f)
