@@ -51,13 +51,20 @@ CHECK_DIR = os.path.join(BUILD, "check")
 GEN_RE = re.compile(r"(^|/)gen/")
 
 
+GEN_KEY = re.compile(r"^.*?/gen/")
+# Generated code that is not firmware: the rig's codecs and test tables.
+GEN_NOT_FW = re.compile(r"/gen/(.*/)?(rig|test|fixture)/")
+
+
 def is_gen(path):
     return path.startswith(BUILD + "/") and GEN_RE.search(path) is not None
 
 
 def is_fw(path):
-    """app/, hal/, generated code and the E2E helper in can_dbc/."""
-    return (path.startswith("app/") or path.startswith("hal/") or is_gen(path)
+    """app/, hal/, the generated firmware codecs and the E2E helper in can_dbc/."""
+    if is_gen(path):
+        return GEN_NOT_FW.search(path) is None
+    return (path.startswith("app/") or path.startswith("hal/")
             or (path.startswith("can_dbc/") and path.endswith((".c", ".h"))))
 
 
@@ -154,9 +161,11 @@ def compile_commands():
             if not srcs or "-o" not in argv:
                 continue
             src = rel(srcs[-1])
-            if src in seen or excluded(src):
+            # Generated code is the same for every board: check it once.
+            key = GEN_KEY.sub("<gen>/", src) if is_gen(src) else src
+            if key in seen or excluded(src):
                 continue
-            seen[src] = {"directory": ROOT, "file": src, "arguments": argv,
+            seen[key] = {"directory": ROOT, "file": src, "arguments": argv,
                          "output": argv[argv.index("-o") + 1], "board": b}
     return [seen[k] for k in sorted(seen)]
 
@@ -166,7 +175,10 @@ def write_db(entries, path, transform=None):
     out = []
     for e in entries:
         args = transform(e["arguments"]) if transform else e["arguments"]
-        out.append({"directory": e["directory"], "file": e["file"], "arguments": args})
+        # "command" rather than "arguments": cppcheck 2.10 mis-reads quoted
+        # -D values (-DDIR="x") from an arguments array.
+        out.append({"directory": e["directory"], "file": e["file"],
+                    "command": " ".join(shlex.quote(a) for a in args)})
     with open(path, "w") as f:
         json.dump(out, f, indent=1)
     return path
@@ -303,6 +315,16 @@ def misra_deviations():
     return rows, problems
 
 
+# MISRA scope: app/ and hal/, without hal/tools/ (host-side self test and
+# bench programs that are not linked into the image; the other gates check them).
+MISRA_DIRS = ("app/", "hal/")
+MISRA_EXCLUDE = ("hal/tools/",)
+
+
+def misra_scope(path):
+    return path.startswith(MISRA_DIRS) and not path.startswith(MISRA_EXCLUDE)
+
+
 _lines = {}
 
 
@@ -331,8 +353,7 @@ def deviation_applies(dev, rule, path, line):
 
 def gate_misra(db):
     rows, problems = misra_deviations()
-    fw = [e for e in project_entries(db)
-          if e["file"].startswith("app/") or e["file"].startswith("hal/")]
+    fw = [e for e in project_entries(db) if misra_scope(e["file"])]
     if not fw:
         say("misra: no app/ or hal/ sources yet")
         return problems
@@ -340,8 +361,8 @@ def gate_misra(db):
     used = {}
     found = list(problems)
     for f, l, i, msg, sev in res:
-        if not (f.startswith("app/") or f.startswith("hal/")):
-            continue  # MISRA is applied to app/ and hal/ only
+        if not misra_scope(f):
+            continue  # MISRA is applied to the firmware folders only
         m = re.match(r"misra-c2012-(\d+\.\d+)$", i)
         if not m:
             if i.startswith("misra"):
@@ -706,8 +727,8 @@ PAYLOAD_BYTE = re.compile(r"(\.|->)\s*data\s*(\[|\+(?!\+)|-(?![->]))|\*\s*\(?\s*
 BYTE_SHIFT = re.compile(r"\w\s*\[[^\]]*\][^;]*(<<|>>)\s*\(?\s*(8|16|24|32|40|48|56)u?\b|"
                         r"(<<|>>)\s*\(?\s*(8|16|24|32|40|48|56)u?\b[^;]*\w\s*\[[^\]]*\]")
 PREFIXES = [("app/", ("decu_",), ("main",)),
-            ("hal/", ("hal_",), ()),
-            ("model/", ("mdl_",), ()),
+            ("hal/", ("hal_",), ("main",)),
+            ("model/", ("mdl_",), ("main",)),
             ("sim_host/", ("rig_", "sim_"), ("main",))]
 
 
