@@ -39,6 +39,9 @@ import time
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.getcwd()
 BUILD = os.environ.get("BUILD", "build")
+if os.path.isabs(BUILD) and not os.path.relpath(BUILD, ROOT).startswith(".."):
+    BUILD = os.path.relpath(BUILD, ROOT)
+BUILD = os.path.normpath(BUILD)
 JOBS = int(os.environ.get("JOBS", "2"))
 CC = os.environ.get("CC", "gcc")
 CLANG_FORMAT = os.environ.get("CLANG_FORMAT", "clang-format")
@@ -915,7 +918,10 @@ def cmd_coverage():
     summ = os.path.join(cov, "coverage", "summary.json")
     filters = ["--filter", r"app/", "--filter", r"hal/",
                "--filter", re.escape(cov) + r"/[^/]+/gen/",
-               "--exclude", r".*/gen/test/"]  # generated test tables are test code
+               # generated test tables and fixtures are test code; hal/tools are
+               # host-side programs, not the image (and gcovr 5.2 cannot merge
+               # hal_bench.c, built once per backend with other line numbers).
+               "--exclude", r".*/gen/(.*/)?(test|fixture)/", "--exclude", r"hal/tools/"]
     r = run(["gcovr", "-r", ROOT, "--object-directory", os.path.join(ROOT, cov)] + filters +
             ["--exclude-unreachable-branches", "--html-details", html,
              "--json-summary", summ, "-s"])
