@@ -380,6 +380,14 @@ def gate_misra(db):
                          "tests/gates/misra_deviations.txt) [%s]" % (f, l, rule, i))
     say("misra: %d files, %d deviated findings under %d recorded deviations" %
         (len(fw), sum(used.values()), len(rows)))
+    by_rule = {}
+    for f in found:
+        m = re.search(r"Rule (\d+\.\d+) \(not in", f)
+        if m:
+            by_rule[m.group(1)] = by_rule.get(m.group(1), 0) + 1
+    if by_rule:
+        say("misra: open findings by rule: " + ", ".join(
+            "%s x%d" % (r, n) for r, n in sorted(by_rule.items(), key=lambda x: (-x[1], x[0]))))
     return found
 
 
