@@ -31,10 +31,13 @@ import os
 import re
 import shlex
 import shutil
+import struct
 import subprocess
 import sys
 import tempfile
 import time
+
+sys.setrecursionlimit(20000)  # the stack gate walks call chains recursively
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.getcwd()
@@ -497,64 +500,107 @@ def read_ci(path):
     return src, defined, edges
 
 
+def elf_sections(data):
+    """Minimal ELF64 little-endian reader: [(name, type, flags, offset, size,
+    link, info, entsize)]."""
+    if data[:4] != b"\x7fELF" or data[4] != 2 or data[5] != 1:
+        return []
+    shoff = struct.unpack_from("<Q", data, 0x28)[0]
+    shentsize, shnum, shstrndx = struct.unpack_from("<HHH", data, 0x3A)
+    raw = [struct.unpack_from("<IIQQQQIIQQ", data, shoff + i * shentsize) for i in range(shnum)]
+    strtab_off = raw[shstrndx][4]
+
+    def name(off):
+        end = data.index(b"\0", strtab_off + off)
+        return data[strtab_off + off:end].decode()
+    return [(name(h[0]), h[1], h[2], h[4], h[5], h[6], h[7], h[9]) for h in raw]
+
+
 def address_taken(obj, src, defined_titles):
-    """Functions whose address the object takes (relocations that are not
-    calls), as call-graph titles: static functions are 'src:name'."""
-    r = run(["readelf", "-sSrW", obj], stderr=subprocess.DEVNULL)
-    sections = {}
-    funcs = []  # (ndx, value, size, name, local)
+    """Functions whose address the object takes, as call-graph titles
+    (static functions are 'src:name').  From the object's relocations: a
+    reference to a function's entry that is not the operand of a call or
+    jump instruction (e8/e9/0f 8x rel32) takes its address; unwind and
+    debug sections are ignored."""
+    with open(obj, "rb") as f:
+        data = f.read()
+    secs = elf_sections(data)
+    if not secs:
+        return set()
+    symtab = next((x for x in secs if x[1] == 2), None)  # SHT_SYMTAB
+    if symtab is None:
+        return set()
+    strs = secs[symtab[5]]
+    syms = []
+    for i in range(symtab[4] // 24):
+        st_name, st_info, _, st_shndx, st_value, st_size = struct.unpack_from(
+            "<IBBHQQ", data, symtab[3] + i * 24)
+        end = data.index(b"\0", strs[3] + st_name)
+        nm_ = data[strs[3] + st_name:end].decode(errors="replace")
+        syms.append((nm_, st_info & 0xF, st_info >> 4, st_shndx, st_value, st_size))
+    funcs_at = {}  # (section index, value) -> (name, local)
+    for nm_, typ, bind, shndx, value, size in syms:
+        if typ == 2 and shndx not in (0, 0xFFF1, 0xFFF2):  # STT_FUNC, defined
+            funcs_at[(shndx, value)] = (nm_, bind == 0)
     taken = set()
-    mode = None
-    relocs = []
-    for line in r.stdout.splitlines():
-        if line.startswith("Section Headers:"):
-            mode = "sec"
+    for rsec in secs:
+        if rsec[1] != 4 or rsec[6] >= len(secs):  # SHT_RELA
             continue
-        if line.startswith("Relocation section"):
-            # Only code and data take addresses; unwind and debug info
-            # reference every function.
-            rsec = line.split("'")[1] if "'" in line else ""
-            mode = None if re.match(r"^\.rela?\.(eh_frame|debug|note|comment)", rsec) else "rel"
+        target = secs[rsec[6]]
+        if re.match(r"^\.(eh_frame|debug|note|comment)", target[0]):
             continue
-        if line.startswith("Symbol table"):
-            mode = "sym"
-            continue
-        f = line.split()
-        if mode == "sec":
-            m = re.match(r"^\s*\[\s*(\d+)\]\s+(\S+)", line)
-            if m:
-                sections[m.group(1)] = m.group(2)
-        elif mode == "sym" and len(f) >= 8 and f[3] == "FUNC":
-            funcs.append((f[6], int(f[1], 16), int(f[2]), f[7], f[4] == "LOCAL"))
-        elif mode == "rel" and len(f) >= 5 and f[2].startswith("R_X86_64"):
-            relocs.append((f[2], f[4], f[-1] if len(f) >= 7 else "0", line))
-    byname = {fn[3]: fn for fn in funcs}
-    secidx = {v: k for k, v in sections.items()}
-    for rtype, sym, addend, line in relocs:
-        if rtype == "R_X86_64_PLT32":
-            continue  # a call or tail call: a call-graph edge already
-        m = re.search(r"\s(\S+) ([+-]) ([0-9a-f]+)$", line)
-        if not m:
-            continue
-        sym, sign, add = m.group(1), m.group(2), int(m.group(3), 16)
-        add = -add if sign == "-" else add
-        fn = None
-        if sym in byname:
-            fn = byname[sym]
-        elif sym in secidx:
-            # A section-relative reference takes a function's address only
-            # when it points at the entry (jump tables point inside bodies).
-            offs = (add, add + 4)
-            ndx = secidx[sym]
-            fn = next((x for x in funcs if x[0] == ndx and x[1] in offs), None)
-        if fn is None:
-            if sym not in secidx:
-                taken.add(sym)  # another object's global: kept if it is a function
-            continue
-        name, local = fn[3], fn[4]
-        title = "%s:%s" % (src, name) if local and ("%s:%s" % (src, name)) in defined_titles else name
-        taken.add(title)
+        code = bool(target[2] & 0x4)  # SHF_EXECINSTR
+        for j in range(rsec[4] // 24):
+            r_off, r_info, r_add = struct.unpack_from("<QQq", data, rsec[3] + j * 24)
+            sym = syms[r_info >> 32]
+            rtype = r_info & 0xFFFFFFFF
+            if code and rtype in (2, 4) and r_off >= 1:  # R_X86_64_PC32, PLT32
+                at = target[3] + r_off
+                op1, op2 = data[at - 1], data[at - 2] if r_off >= 2 else 0
+                if op1 in (0xE8, 0xE9) or (op2 == 0x0F and 0x80 <= op1 <= 0x8F):
+                    continue  # a call, tail call or conditional tail call
+            name = None
+            if sym[1] == 3:  # STT_SECTION: section-relative, must hit an entry
+                for off in (r_add, r_add + 4):
+                    if (sym[3], off) in funcs_at:
+                        name, local = funcs_at[(sym[3], off)]
+                        break
+            elif sym[0]:
+                name, local = sym[0], sym[2] == 0
+            if name is None:
+                continue
+            title = "%s:%s" % (src, name)
+            taken.add(title if local and title in defined_titles else name)
+    # The assembler resolves `lea fn(%rip)` to a function in the same section
+    # without a relocation: find those in the disassembly.
+    r = run(["objdump", "-d", "--no-show-raw-insn", obj], stderr=subprocess.DEVNULL)
+    for m in re.finditer(r"\blea\s+\S+\(%rip\),%\w+\s+# [0-9a-f]+ <([^>+]+)>$", r.stdout, re.M):
+        title = "%s:%s" % (src, m.group(1))
+        taken.add(title if title in defined_titles else m.group(1))
     return taken
+
+
+# Signal handlers are found in the source: `.sa_handler = fn`,
+# `.sa_sigaction = fn` or `signal(SIG, fn)`.
+SIGNAL_INSTALL = re.compile(r"\bsa_(?:handler|sigaction)\s*=\s*&?\s*(\w+)|"
+                            r"\b(?:signal|bsd_signal|sysv_signal|sigset)\s*\([^,()]+,\s*&?\s*(\w+)\s*\)")
+
+
+def signal_handlers_in(src):
+    try:
+        with open(os.path.join(ROOT, src), errors="replace") as fh:
+            text = strip_c(fh.read())
+    except OSError:
+        return set()
+    return {a or b for a, b in SIGNAL_INSTALL.findall(text)} - {"SIG_IGN", "SIG_DFL"}
+
+
+def auxv_minsigstksz():
+    """This machine's kernel signal frame size (AT_MINSIGSTKSZ: it grows
+    with the CPU's register state, 3376 B with AVX-512), 0 if unknown."""
+    r = run(["/bin/true"], env=dict(CLEAN_ENV, LD_SHOW_AUXV="1"))
+    m = re.search(r"AT_MINSIGSTKSZ:\s+(\d+)", r.stdout)
+    return int(m.group(1)) if m else 0
 
 
 # x86-64 System V: a leaf function may use 128 bytes below the stack pointer
@@ -582,34 +628,50 @@ def stack_board(board, costs):
     if not cis:
         say("stack %s: no firmware call graphs (.ci) under %s yet" % (board, rel(objdir)))
         return []
+    image = os.path.join(ROOT, o, "bin", "decu")
+    have_image = os.path.isfile(image)
+    if have_image:
+        # Only the objects the linker put into the DECU image (not test
+        # tables, not the rig's codecs, not other programs' main): an object
+        # is in when all its global functions are in the image, same size.
+        image_syms = {n: z for n, t, z in nm_sized(image) if t in "Tt"}
     defined, edges, src_of = {}, [], {}
     objs = []
     for ci in sorted(cis):
         src, dfn, eds = read_ci(ci)
+        obj = ci[:-3] + ".o"
         if src is None:
             continue
+        if have_image:
+            mine = [(n, z) for n, t, z in nm_sized(obj) if t == "T"] or \
+                   [(n, z) for n, t, z in nm_sized(obj) if t == "t"]
+            if not mine or any(image_syms.get(n) != z for n, z in mine):
+                continue
         defined.update(dfn)
         edges += eds
         for t in dfn:
             src_of[t] = src
-        objs.append((ci[:-3] + ".o", src, set(dfn)))
-    image = os.path.join(ROOT, o, "bin", "decu")
-    if os.path.isfile(image):
-        # Only what the linker put into the DECU image (not test tables,
-        # not the rig's codecs).
-        in_image = {s.split(".")[0] for s, t in nm(image) if t in "Tt"}
-        for t in [t for t in defined if defined[t][0].split(".")[0] not in in_image]:
-            del defined[t]
-        objs = [(obj, src, dts & set(defined)) for obj, src, dts in objs if dts & set(defined)]
-        say("stack %s: %d functions of the image %s" % (board, len(defined), rel(image)))
+        objs.append((obj, src, set(dfn)))
+    if have_image:
+        say("stack %s: %d functions in %d objects of the image %s" %
+            (board, len(defined), len(objs), rel(image)))
     else:
         say("stack %s: no DECU image yet: every firmware object counted" % board)
     titles = set(defined)
     taken = set()
+    # Signal handlers: functions whose address is taken by an object that
+    # registers handlers (calls sigaction/signal).  The kernel calls them on
+    # top of whatever runs, with its own signal frame; they are not targets
+    # of the firmware's indirect calls.
+    handlers = set()
     for obj, src, dts in objs:
         if os.path.isfile(obj):
-            taken |= address_taken(obj, src, titles)
-    taken &= titles
+            taken |= address_taken(obj, src, titles) & titles
+        for name in signal_handlers_in(src):
+            title = "%s:%s" % (src, name)
+            if title in titles or name in titles:
+                handlers.add(title if title in titles else name)
+    taken -= handlers
     found = []
     calls = {t: set() for t in titles}
     indirect_callers = set()
@@ -659,13 +721,21 @@ def stack_board(board, costs):
     callees = set()
     for t in titles:
         callees |= {c for k, c in calls[t] if k != "ext"}
-    roots = sorted(t for t in titles if t not in callees) or sorted(titles)
+    # The image's entry is main; without an image every uncalled function.
+    if have_image and "main" in titles:
+        roots = ["main"]
+    else:
+        roots = sorted(t for t in titles if t not in callees and t not in handlers) or sorted(titles)
     results = []
     for r in sorted(titles):
         if r not in memo:
             worst(r, [r])
+    # Every handler may interrupt the deepest point once, and handlers of
+    # different signals may nest (empty sa_mask): add them all.
+    sigframe = max(costs.get("<signal-frame>", 0), auxv_minsigstksz())
+    sig_extra = sum(sigframe + memo[h][0] + RED_ZONE for h in handlers)
     for r in roots:
-        results.append((memo[r][0] + RED_ZONE, r))
+        results.append((memo[r][0] + RED_ZONE + sig_extra, r))
     seen_cyc = set()
     for cyc in recursion:
         key = tuple(sorted(set(cyc)))
@@ -676,17 +746,23 @@ def stack_board(board, costs):
         found.append("%s: stack: recursion (unbounded stack): %s" %
                      (defined[cyc[0]][1] if cyc[0] in defined else "-", names))
 
-    def fmt(root):
-        total, path = memo[root]
-        total += RED_ZONE
+    def chain(root):
         parts = ["%s (%d)" % (defined[root][0], defined[root][2])]
-        for kind, c, nb in path:
+        for kind, c, nb in memo[root][1]:
             if kind == "ext":
-                parts.append("%s (extern, assumed %d)" % (c, nb))
+                parts.append("%s (extern, %d)" % (c, nb))
             else:
                 parts.append("%s%s (%d)" % ("[indirect] " if kind == "ind" else "",
                                             defined[c][0], nb))
-        return total, " -> ".join(parts) + " + %d B red zone" % RED_ZONE
+        return " -> ".join(parts)
+
+    def fmt(root):
+        total = memo[root][0] + RED_ZONE + sig_extra
+        text = chain(root) + " + %d B red zone" % RED_ZONE
+        for h in sorted(handlers):
+            text += "; + signal handler %s: %d B kernel frame + %s + %d B red zone" % (
+                defined[h][0], sigframe, chain(h), RED_ZONE)
+        return total, text
 
     results.sort(reverse=True)
     main = next((t for t in roots if t == "main"), None)
@@ -779,6 +855,17 @@ def nm(path, extra=()):
         if len(f) >= 2 and not line.endswith(":"):
             syms.append((f[0], f[1]))
     return syms
+
+
+def nm_sized(path):
+    """nm -P -S: [(symbol, type, size)] (size 0 when nm gives none)."""
+    r = run(["nm", "-P", "-S", path], stderr=subprocess.DEVNULL)
+    out = []
+    for line in r.stdout.splitlines():
+        f = line.split()
+        if len(f) >= 2 and not line.endswith(":"):
+            out.append((f[0], f[1], int(f[3], 16) if len(f) >= 4 else 0))
+    return out
 
 
 def nm_many(objs):
