@@ -637,14 +637,16 @@ def stack_board(board, costs):
         image_syms = {n: z for n, t, z in nm_sized(image) if t in "Tt"}
     defined, edges, src_of = {}, [], {}
     objs = []
+    obj_syms = nm_sized_many([ci[:-3] + ".o" for ci in cis]) if have_image else {}
     for ci in sorted(cis):
         src, dfn, eds = read_ci(ci)
         obj = ci[:-3] + ".o"
         if src is None:
             continue
         if have_image:
-            mine = [(n, z) for n, t, z in nm_sized(obj) if t == "T"] or \
-                   [(n, z) for n, t, z in nm_sized(obj) if t == "t"]
+            osyms = obj_syms.get(obj, [])
+            mine = [(n, z) for n, t, z in osyms if t == "T"] or \
+                   [(n, z) for n, t, z in osyms if t == "t"]
             if not mine or any(image_syms.get(n) != z for n, z in mine):
                 continue
         defined.update(dfn)
@@ -865,6 +867,20 @@ def nm_sized(path):
         f = line.split()
         if len(f) >= 2 and not line.endswith(":"):
             out.append((f[0], f[1], int(f[3], 16) if len(f) >= 4 else 0))
+    return out
+
+
+def nm_sized_many(objs):
+    """nm -P -S -A of many objects at once -> {object: [(symbol, type, size)]}."""
+    out = {o: [] for o in objs}
+    objs = [o for o in objs if os.path.isfile(o)]
+    for i in range(0, len(objs), 200):
+        r = run(["nm", "-P", "-S", "-A"] + objs[i:i + 200], stderr=subprocess.DEVNULL)
+        for line in r.stdout.splitlines():
+            head, _, rest = line.partition(": ")
+            f = rest.split()
+            if head in out and len(f) >= 2:
+                out[head].append((f[0], f[1], int(f[3], 16) if len(f) >= 4 else 0))
     return out
 
 
