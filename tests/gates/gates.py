@@ -1033,9 +1033,10 @@ def cmd_coverage():
                # host-side programs, not the image (and gcovr 5.2 cannot merge
                # hal_bench.c, built once per backend with other line numbers).
                "--exclude", r".*/gen/(.*/)?(test|fixture)/", "--exclude", r"hal/tools/"]
+    detail = os.path.join(cov, "coverage", "coverage.json")
     r = run(["gcovr", "-r", ROOT, "--object-directory", os.path.join(ROOT, cov)] + filters +
             ["--exclude-unreachable-branches", "--html-details", html,
-             "--json-summary", summ, "-s"])
+             "--json-summary", summ, "--json", detail, "-s"])
     if r.returncode != 0:
         say(r.stdout)
         say("FAIL coverage: gcovr failed")
@@ -1048,6 +1049,28 @@ def cmd_coverage():
          s["branch_percent"], s["branch_covered"], s["branch_total"],
          s.get("function_percent", 0.0), s.get("function_covered", 0), s.get("function_total", 0),
          len(tests), len(scripts), html))
+    # Per part: the generated code is compiled per board (host for the unit
+    # tests, x86_uxbus for the rig), so each board's copy is its own part.
+    parts = {}
+    with open(os.path.join(ROOT, detail)) as f:
+        for fe in json.load(f)["files"]:
+            path = fe["file"]
+            m = re.match(re.escape(cov) + r"/([^/]+)/gen/(?:(fw|rig)/)?", path)
+            key = ("generated %s %s" % (m.group(1), m.group(2) or "headers") if m
+                   else path.split("/")[0] + "/")
+            p = parts.setdefault(key, [0, 0, 0, 0])
+            for ln in fe["lines"]:
+                if ln.get("gcovr/noncode") or ln.get("gcovr/excluded"):
+                    continue
+                p[1] += 1
+                p[0] += 1 if ln["count"] > 0 else 0
+                for br in ln["branches"]:
+                    p[3] += 1
+                    p[2] += 1 if br["count"] > 0 else 0
+    for key in sorted(parts):
+        lc, lt, bc, bt = parts[key]
+        say("coverage:   %-28s lines %5.1f%% (%d/%d), branches %5.1f%% (%d/%d)" %
+            (key, 100.0 * lc / max(lt, 1), lc, lt, 100.0 * bc / max(bt, 1), bc, bt))
     if nfail:
         say("FAIL coverage: %d test programs failed under coverage" % nfail)
         return 1
