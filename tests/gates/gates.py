@@ -93,7 +93,11 @@ def run(cmd, **kw):
     kw.setdefault("stdout", subprocess.PIPE)
     kw.setdefault("stderr", subprocess.STDOUT)
     kw.setdefault("universal_newlines", True)
-    return subprocess.run(cmd, cwd=ROOT, **kw)
+    try:
+        return subprocess.run(cmd, cwd=ROOT, **kw)
+    except FileNotFoundError:
+        msg = "error: %s is not installed (see .ci/setup-deps)" % cmd[0]
+        return subprocess.CompletedProcess(cmd, 127, msg, msg)
 
 
 def rel(path):
