@@ -268,7 +268,12 @@ def cppcheck(entries, extra, tag):
     if not entries:
         return []
     db = write_db(entries, os.path.join(CHECK_DIR, tag, "compile_commands.json"))
-    cmd = [CPPCHECK, "--project=" + db, "--std=c11", "--library=posix", "--quiet",
+    # The build dir keeps cppcheck's dump and ctu-info files (the addon would
+    # otherwise write them beside the sources) and caches unchanged files.
+    cache = os.path.join(CHECK_DIR, tag, "cppcheck-build")
+    os.makedirs(cache, exist_ok=True)
+    cmd = [CPPCHECK, "--project=" + db, "--cppcheck-build-dir=" + cache,
+           "--std=c11", "--library=posix", "--quiet",
            "-j%d" % JOBS, "--template=" + TEMPLATE,
            "--suppress=missingIncludeSystem", "--suppress=missingInclude",
            "--suppress=unmatchedSuppression", "--suppress=checkersReport"] + extra

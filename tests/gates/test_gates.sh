@@ -33,6 +33,16 @@ else
     exit 1
 fi
 
+# Nothing may be written into the source tree (cppcheck's addon would put
+# .dump/.ctu-info files beside the sources without its build dir).
+stray=$(cd "$clean" && git ls-files --others | grep -v '^build/' || true)
+if [ -z "$stray" ]; then
+    note "ok   make check writes nothing into the source tree"
+else
+    note "FAIL make check wrote into the source tree: $stray"
+    fails=$((fails + 1))
+fi
+
 if (cd "$clean" && make -s coverage) >"$tmp/cov.log" 2>&1 &&
     grep -Eq '^coverage: lines [0-9.]+% \([0-9]+/[0-9]+\), branches [0-9.]+% .* 1 unit tests' "$tmp/cov.log" &&
     [ -s "$clean/build/cov/coverage/index.html" ]; then
@@ -80,5 +90,5 @@ for dir in "$here"/fixtures/plants/*/; do
 done
 
 n=$(ls -d "$here"/fixtures/plants/*/ | wc -l)
-note "$((n + 3 - fails)) of $((n + 3)) gate checks behave"
+note "$((n + 4 - fails)) of $((n + 4)) gate checks behave"
 [ "$fails" -eq 0 ]
