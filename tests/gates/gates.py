@@ -306,10 +306,20 @@ def gate_cppcheck(db):
         res = sorted(set(res) | set(cppcheck(entries, enable, "cppcheck-loose")))
         say("cppcheck: %d built files, %d files no board builds: %s" %
             (len(built), len(loose), " ".join(loose[:6]) + (" ..." if len(loose) > 6 else "")))
-    return ["%s:%d: cppcheck: %s: %s [%s]" % (f, l, sev, msg, i)
-            for f, l, i, msg, sev in res
-            if not f.startswith("/usr/") and not excluded(f)
-            and not any(s[0] == i and globs_match(s[1], f) for s in supp)]
+    out, used = [], set()
+    for f, l, i, msg, sev in res:
+        if f.startswith("/usr/") or excluded(f):
+            continue
+        hit = next((x for x in supp if x[0] == i and globs_match(x[1], f)), None)
+        if hit:
+            used.add(hit[3])
+        else:
+            out.append("%s:%d: cppcheck: %s: %s [%s]" % (f, l, sev, msg, i))
+    for x in supp:
+        if x[3] not in used:
+            say("cppcheck: note: tests/gates/cppcheck_suppressions.txt:%d (%s %s) matched "
+                "nothing: remove it" % (x[3], x[0], x[1]))
+    return out
 
 
 def misra_deviations():
