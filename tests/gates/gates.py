@@ -340,14 +340,13 @@ def misra_deviations():
     return rows, problems
 
 
-# MISRA scope: app/ and hal/, without hal/tools/ (host-side self test and
-# bench programs that are not linked into the image; the other gates check them).
+# MISRA scope: app/ and hal/ (hal/tools/ included: the HAL's own programs).
 MISRA_DIRS = ("app/", "hal/")
-MISRA_EXCLUDE = ("hal/tools/",)
+MISRA_EXCLUDE = ()
 
 
 def misra_scope(path):
-    return path.startswith(MISRA_DIRS) and not path.startswith(MISRA_EXCLUDE)
+    return path.startswith(MISRA_DIRS) and not (MISRA_EXCLUDE and path.startswith(MISRA_EXCLUDE))
 
 
 _lines = {}
