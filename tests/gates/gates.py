@@ -31,13 +31,20 @@ import os
 import re
 import shlex
 import shutil
+import struct
 import subprocess
 import sys
 import tempfile
+import time
+
+sys.setrecursionlimit(20000)  # the stack gate walks call chains recursively
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.getcwd()
 BUILD = os.environ.get("BUILD", "build")
+if os.path.isabs(BUILD) and not os.path.relpath(BUILD, ROOT).startswith(".."):
+    BUILD = os.path.relpath(BUILD, ROOT)
+BUILD = os.path.normpath(BUILD)
 JOBS = int(os.environ.get("JOBS", "2"))
 CC = os.environ.get("CC", "gcc")
 CLANG_FORMAT = os.environ.get("CLANG_FORMAT", "clang-format")
@@ -50,13 +57,20 @@ CHECK_DIR = os.path.join(BUILD, "check")
 GEN_RE = re.compile(r"(^|/)gen/")
 
 
+GEN_KEY = re.compile(r"^.*?/gen/")
+# Generated code that is not firmware: the rig's codecs and test tables.
+GEN_NOT_FW = re.compile(r"/gen/(.*/)?(rig|test|fixture)/")
+
+
 def is_gen(path):
     return path.startswith(BUILD + "/") and GEN_RE.search(path) is not None
 
 
 def is_fw(path):
-    """app/, hal/, generated code and the E2E helper in can_dbc/."""
-    return (path.startswith("app/") or path.startswith("hal/") or is_gen(path)
+    """app/, hal/, the generated firmware codecs and the E2E helper in can_dbc/."""
+    if is_gen(path):
+        return GEN_NOT_FW.search(path) is None
+    return (path.startswith("app/") or path.startswith("hal/")
             or (path.startswith("can_dbc/") and path.endswith((".c", ".h"))))
 
 
@@ -68,11 +82,22 @@ def say(msg=""):
     print(msg, flush=True)
 
 
+# Sub-makes get their BOARD/BUILD on the command line, not from the make
+# that runs `make check` (its MAKEFLAGS would carry BOARD=..., -n, jobserver).
+CLEAN_ENV = {k: v for k, v in os.environ.items()
+             if k not in ("MAKEFLAGS", "MFLAGS", "MAKELEVEL", "MAKEOVERRIDES", "BOARD", "SAN")}
+
+
 def run(cmd, **kw):
+    kw.setdefault("env", CLEAN_ENV)
     kw.setdefault("stdout", subprocess.PIPE)
     kw.setdefault("stderr", subprocess.STDOUT)
     kw.setdefault("universal_newlines", True)
-    return subprocess.run(cmd, cwd=ROOT, **kw)
+    try:
+        return subprocess.run(cmd, cwd=ROOT, **kw)
+    except FileNotFoundError:
+        msg = "error: %s is not installed (see .ci/setup-deps)" % cmd[0]
+        return subprocess.CompletedProcess(cmd, 127, msg, msg)
 
 
 def rel(path):
@@ -146,9 +171,11 @@ def compile_commands():
             if not srcs or "-o" not in argv:
                 continue
             src = rel(srcs[-1])
-            if src in seen or excluded(src):
+            # Generated code is the same for every board: check it once.
+            key = GEN_KEY.sub("<gen>/", src) if is_gen(src) else src
+            if key in seen or excluded(src):
                 continue
-            seen[src] = {"directory": ROOT, "file": src, "arguments": argv,
+            seen[key] = {"directory": ROOT, "file": src, "arguments": argv,
                          "output": argv[argv.index("-o") + 1], "board": b}
     return [seen[k] for k in sorted(seen)]
 
@@ -158,7 +185,10 @@ def write_db(entries, path, transform=None):
     out = []
     for e in entries:
         args = transform(e["arguments"]) if transform else e["arguments"]
-        out.append({"directory": e["directory"], "file": e["file"], "arguments": args})
+        # "command" rather than "arguments": cppcheck 2.10 mis-reads quoted
+        # -D values (-DDIR="x") from an arguments array.
+        out.append({"directory": e["directory"], "file": e["file"],
+                    "command": " ".join(shlex.quote(a) for a in args)})
     with open(path, "w") as f:
         json.dump(out, f, indent=1)
     return path
@@ -235,8 +265,15 @@ CPPCHECK_RE = re.compile(r"^(.+?):(\d+):(\d+): (\w+): ([\w.\-]+): (.*)$")
 
 
 def cppcheck(entries, extra, tag):
+    if not entries:
+        return []
     db = write_db(entries, os.path.join(CHECK_DIR, tag, "compile_commands.json"))
-    cmd = [CPPCHECK, "--project=" + db, "--std=c11", "--library=posix", "--quiet",
+    # The build dir keeps cppcheck's dump and ctu-info files (the addon would
+    # otherwise write them beside the sources) and caches unchanged files.
+    cache = os.path.join(CHECK_DIR, tag, "cppcheck-build")
+    os.makedirs(cache, exist_ok=True)
+    cmd = [CPPCHECK, "--project=" + db, "--cppcheck-build-dir=" + cache,
+           "--std=c11", "--library=posix", "--quiet",
            "-j%d" % JOBS, "--template=" + TEMPLATE,
            "--suppress=missingIncludeSystem", "--suppress=missingInclude",
            "--suppress=unmatchedSuppression", "--suppress=checkersReport"] + extra
@@ -257,12 +294,32 @@ def project_entries(db):
 
 def gate_cppcheck(db):
     supp = read_table("cppcheck_suppressions.txt", 2)
-    res = cppcheck(project_entries(db),
-                   ["--enable=warning,style,performance,portability"], "cppcheck")
-    return ["%s:%d: cppcheck: %s: %s [%s]" % (f, l, sev, msg, i)
-            for f, l, i, msg, sev in res
-            if not f.startswith("/usr/") and not excluded(f)
-            and not any(s[0] == i and globs_match(s[1], f) for s in supp)]
+    enable = ["--enable=warning,style,performance,portability"]
+    res = cppcheck(project_entries(db), enable, "cppcheck")
+    # Tracked C files no board builds (tools, probes): checked on their own.
+    built = {e["file"] for e in db}
+    loose = [f for f in tracked_c() if f.endswith(".c") and f not in built]
+    if loose:
+        entries = [{"directory": ROOT, "file": f,
+                    "arguments": [CC, "-std=c11", "-D_DEFAULT_SOURCE", "-Ihal/include",
+                                  "-I" + os.path.dirname(f), "-c", f]} for f in loose]
+        res = sorted(set(res) | set(cppcheck(entries, enable, "cppcheck-loose")))
+        say("cppcheck: %d built files, %d files no board builds: %s" %
+            (len(built), len(loose), " ".join(loose[:6]) + (" ..." if len(loose) > 6 else "")))
+    out, used = [], set()
+    for f, l, i, msg, sev in res:
+        if f.startswith("/usr/") or excluded(f):
+            continue
+        hit = next((x for x in supp if x[0] == i and globs_match(x[1], f)), None)
+        if hit:
+            used.add(hit[3])
+        else:
+            out.append("%s:%d: cppcheck: %s: %s [%s]" % (f, l, sev, msg, i))
+    for x in supp:
+        if x[3] not in used:
+            say("cppcheck: note: tests/gates/cppcheck_suppressions.txt:%d (%s %s) matched "
+                "nothing: remove it" % (x[3], x[0], x[1]))
+    return out
 
 
 def misra_deviations():
@@ -281,6 +338,15 @@ def misra_deviations():
             problems.append("tests/gates/misra_deviations.txt:%d: misra: deviation of Rule %s "
                             "is not documented in docs/contributing.md" % (n, rule))
     return rows, problems
+
+
+# MISRA scope: app/ and hal/ (hal/tools/ included: the HAL's own programs).
+MISRA_DIRS = ("app/", "hal/")
+MISRA_EXCLUDE = ()
+
+
+def misra_scope(path):
+    return path.startswith(MISRA_DIRS) and not (MISRA_EXCLUDE and path.startswith(MISRA_EXCLUDE))
 
 
 _lines = {}
@@ -311,8 +377,7 @@ def deviation_applies(dev, rule, path, line):
 
 def gate_misra(db):
     rows, problems = misra_deviations()
-    fw = [e for e in project_entries(db)
-          if e["file"].startswith("app/") or e["file"].startswith("hal/")]
+    fw = [e for e in project_entries(db) if misra_scope(e["file"])]
     if not fw:
         say("misra: no app/ or hal/ sources yet")
         return problems
@@ -320,8 +385,8 @@ def gate_misra(db):
     used = {}
     found = list(problems)
     for f, l, i, msg, sev in res:
-        if not (f.startswith("app/") or f.startswith("hal/")):
-            continue  # MISRA is applied to app/ and hal/ only
+        if not misra_scope(f):
+            continue  # MISRA is applied to the firmware folders only
         m = re.match(r"misra-c2012-(\d+\.\d+)$", i)
         if not m:
             if i.startswith("misra"):
@@ -336,6 +401,14 @@ def gate_misra(db):
                          "tests/gates/misra_deviations.txt) [%s]" % (f, l, rule, i))
     say("misra: %d files, %d deviated findings under %d recorded deviations" %
         (len(fw), sum(used.values()), len(rows)))
+    by_rule = {}
+    for f in found:
+        m = re.search(r"Rule (\d+\.\d+) \(not in", f)
+        if m:
+            by_rule[m.group(1)] = by_rule.get(m.group(1), 0) + 1
+    if by_rule:
+        say("misra: open findings by rule: " + ", ".join(
+            "%s x%d" % (r, n) for r, n in sorted(by_rule.items(), key=lambda x: (-x[1], x[0]))))
     return found
 
 
@@ -445,64 +518,107 @@ def read_ci(path):
     return src, defined, edges
 
 
+def elf_sections(data):
+    """Minimal ELF64 little-endian reader: [(name, type, flags, offset, size,
+    link, info, entsize)]."""
+    if data[:4] != b"\x7fELF" or data[4] != 2 or data[5] != 1:
+        return []
+    shoff = struct.unpack_from("<Q", data, 0x28)[0]
+    shentsize, shnum, shstrndx = struct.unpack_from("<HHH", data, 0x3A)
+    raw = [struct.unpack_from("<IIQQQQIIQQ", data, shoff + i * shentsize) for i in range(shnum)]
+    strtab_off = raw[shstrndx][4]
+
+    def name(off):
+        end = data.index(b"\0", strtab_off + off)
+        return data[strtab_off + off:end].decode()
+    return [(name(h[0]), h[1], h[2], h[4], h[5], h[6], h[7], h[9]) for h in raw]
+
+
 def address_taken(obj, src, defined_titles):
-    """Functions whose address the object takes (relocations that are not
-    calls), as call-graph titles: static functions are 'src:name'."""
-    r = run(["readelf", "-sSrW", obj], stderr=subprocess.DEVNULL)
-    sections = {}
-    funcs = []  # (ndx, value, size, name, local)
+    """Functions whose address the object takes, as call-graph titles
+    (static functions are 'src:name').  From the object's relocations: a
+    reference to a function's entry that is not the operand of a call or
+    jump instruction (e8/e9/0f 8x rel32) takes its address; unwind and
+    debug sections are ignored."""
+    with open(obj, "rb") as f:
+        data = f.read()
+    secs = elf_sections(data)
+    if not secs:
+        return set()
+    symtab = next((x for x in secs if x[1] == 2), None)  # SHT_SYMTAB
+    if symtab is None:
+        return set()
+    strs = secs[symtab[5]]
+    syms = []
+    for i in range(symtab[4] // 24):
+        st_name, st_info, _, st_shndx, st_value, st_size = struct.unpack_from(
+            "<IBBHQQ", data, symtab[3] + i * 24)
+        end = data.index(b"\0", strs[3] + st_name)
+        nm_ = data[strs[3] + st_name:end].decode(errors="replace")
+        syms.append((nm_, st_info & 0xF, st_info >> 4, st_shndx, st_value, st_size))
+    funcs_at = {}  # (section index, value) -> (name, local)
+    for nm_, typ, bind, shndx, value, size in syms:
+        if typ == 2 and shndx not in (0, 0xFFF1, 0xFFF2):  # STT_FUNC, defined
+            funcs_at[(shndx, value)] = (nm_, bind == 0)
     taken = set()
-    mode = None
-    relocs = []
-    for line in r.stdout.splitlines():
-        if line.startswith("Section Headers:"):
-            mode = "sec"
+    for rsec in secs:
+        if rsec[1] != 4 or rsec[6] >= len(secs):  # SHT_RELA
             continue
-        if line.startswith("Relocation section"):
-            # Only code and data take addresses; unwind and debug info
-            # reference every function.
-            rsec = line.split("'")[1] if "'" in line else ""
-            mode = None if re.match(r"^\.rela?\.(eh_frame|debug|note|comment)", rsec) else "rel"
+        target = secs[rsec[6]]
+        if re.match(r"^\.(eh_frame|debug|note|comment)", target[0]):
             continue
-        if line.startswith("Symbol table"):
-            mode = "sym"
-            continue
-        f = line.split()
-        if mode == "sec":
-            m = re.match(r"^\s*\[\s*(\d+)\]\s+(\S+)", line)
-            if m:
-                sections[m.group(1)] = m.group(2)
-        elif mode == "sym" and len(f) >= 8 and f[3] == "FUNC":
-            funcs.append((f[6], int(f[1], 16), int(f[2]), f[7], f[4] == "LOCAL"))
-        elif mode == "rel" and len(f) >= 5 and f[2].startswith("R_X86_64"):
-            relocs.append((f[2], f[4], f[-1] if len(f) >= 7 else "0", line))
-    byname = {fn[3]: fn for fn in funcs}
-    secidx = {v: k for k, v in sections.items()}
-    for rtype, sym, addend, line in relocs:
-        if rtype == "R_X86_64_PLT32":
-            continue  # a call or tail call: a call-graph edge already
-        m = re.search(r"\s(\S+) ([+-]) ([0-9a-f]+)$", line)
-        if not m:
-            continue
-        sym, sign, add = m.group(1), m.group(2), int(m.group(3), 16)
-        add = -add if sign == "-" else add
-        fn = None
-        if sym in byname:
-            fn = byname[sym]
-        elif sym in secidx:
-            # A section-relative reference takes a function's address only
-            # when it points at the entry (jump tables point inside bodies).
-            offs = (add, add + 4)
-            ndx = secidx[sym]
-            fn = next((x for x in funcs if x[0] == ndx and x[1] in offs), None)
-        if fn is None:
-            if sym not in secidx:
-                taken.add(sym)  # another object's global: kept if it is a function
-            continue
-        name, local = fn[3], fn[4]
-        title = "%s:%s" % (src, name) if local and ("%s:%s" % (src, name)) in defined_titles else name
-        taken.add(title)
+        code = bool(target[2] & 0x4)  # SHF_EXECINSTR
+        for j in range(rsec[4] // 24):
+            r_off, r_info, r_add = struct.unpack_from("<QQq", data, rsec[3] + j * 24)
+            sym = syms[r_info >> 32]
+            rtype = r_info & 0xFFFFFFFF
+            if code and rtype in (2, 4) and r_off >= 1:  # R_X86_64_PC32, PLT32
+                at = target[3] + r_off
+                op1, op2 = data[at - 1], data[at - 2] if r_off >= 2 else 0
+                if op1 in (0xE8, 0xE9) or (op2 == 0x0F and 0x80 <= op1 <= 0x8F):
+                    continue  # a call, tail call or conditional tail call
+            name = None
+            if sym[1] == 3:  # STT_SECTION: section-relative, must hit an entry
+                for off in (r_add, r_add + 4):
+                    if (sym[3], off) in funcs_at:
+                        name, local = funcs_at[(sym[3], off)]
+                        break
+            elif sym[0]:
+                name, local = sym[0], sym[2] == 0
+            if name is None:
+                continue
+            title = "%s:%s" % (src, name)
+            taken.add(title if local and title in defined_titles else name)
+    # The assembler resolves `lea fn(%rip)` to a function in the same section
+    # without a relocation: find those in the disassembly.
+    r = run(["objdump", "-d", "--no-show-raw-insn", obj], stderr=subprocess.DEVNULL)
+    for m in re.finditer(r"\blea\s+\S+\(%rip\),%\w+\s+# [0-9a-f]+ <([^>+]+)>$", r.stdout, re.M):
+        title = "%s:%s" % (src, m.group(1))
+        taken.add(title if title in defined_titles else m.group(1))
     return taken
+
+
+# Signal handlers are found in the source: `.sa_handler = fn`,
+# `.sa_sigaction = fn` or `signal(SIG, fn)`.
+SIGNAL_INSTALL = re.compile(r"\bsa_(?:handler|sigaction)\s*=\s*&?\s*(\w+)|"
+                            r"\b(?:signal|bsd_signal|sysv_signal|sigset)\s*\([^,()]+,\s*&?\s*(\w+)\s*\)")
+
+
+def signal_handlers_in(src):
+    try:
+        with open(os.path.join(ROOT, src), errors="replace") as fh:
+            text = strip_c(fh.read())
+    except OSError:
+        return set()
+    return {a or b for a, b in SIGNAL_INSTALL.findall(text)} - {"SIG_IGN", "SIG_DFL"}
+
+
+def auxv_minsigstksz():
+    """This machine's kernel signal frame size (AT_MINSIGSTKSZ: it grows
+    with the CPU's register state, 3376 B with AVX-512), 0 if unknown."""
+    r = run(["/bin/true"], env=dict(CLEAN_ENV, LD_SHOW_AUXV="1"))
+    m = re.search(r"AT_MINSIGSTKSZ:\s+(\d+)", r.stdout)
+    return int(m.group(1)) if m else 0
 
 
 # x86-64 System V: a leaf function may use 128 bytes below the stack pointer
@@ -530,34 +646,52 @@ def stack_board(board, costs):
     if not cis:
         say("stack %s: no firmware call graphs (.ci) under %s yet" % (board, rel(objdir)))
         return []
+    image = os.path.join(ROOT, o, "bin", "decu")
+    have_image = os.path.isfile(image)
+    if have_image:
+        # Only the objects the linker put into the DECU image (not test
+        # tables, not the rig's codecs, not other programs' main): an object
+        # is in when all its global functions are in the image, same size.
+        image_syms = {n: z for n, t, z in nm_sized(image) if t in "Tt"}
     defined, edges, src_of = {}, [], {}
     objs = []
+    obj_syms = nm_sized_many([ci[:-3] + ".o" for ci in cis]) if have_image else {}
     for ci in sorted(cis):
         src, dfn, eds = read_ci(ci)
+        obj = ci[:-3] + ".o"
         if src is None:
             continue
+        if have_image:
+            osyms = obj_syms.get(obj, [])
+            mine = [(n, z) for n, t, z in osyms if t == "T"] or \
+                   [(n, z) for n, t, z in osyms if t == "t"]
+            if not mine or any(image_syms.get(n) != z for n, z in mine):
+                continue
         defined.update(dfn)
         edges += eds
         for t in dfn:
             src_of[t] = src
-        objs.append((ci[:-3] + ".o", src, set(dfn)))
-    image = os.path.join(ROOT, o, "bin", "decu")
-    if os.path.isfile(image):
-        # Only what the linker put into the DECU image (not test tables,
-        # not the rig's codecs).
-        in_image = {s.split(".")[0] for s, t in nm(image) if t in "Tt"}
-        for t in [t for t in defined if defined[t][0].split(".")[0] not in in_image]:
-            del defined[t]
-        objs = [(obj, src, dts & set(defined)) for obj, src, dts in objs if dts & set(defined)]
-        say("stack %s: %d functions of the image %s" % (board, len(defined), rel(image)))
+        objs.append((obj, src, set(dfn)))
+    if have_image:
+        say("stack %s: %d functions in %d objects of the image %s" %
+            (board, len(defined), len(objs), rel(image)))
     else:
         say("stack %s: no DECU image yet: every firmware object counted" % board)
     titles = set(defined)
     taken = set()
+    # Signal handlers: functions whose address is taken by an object that
+    # registers handlers (calls sigaction/signal).  The kernel calls them on
+    # top of whatever runs, with its own signal frame; they are not targets
+    # of the firmware's indirect calls.
+    handlers = set()
     for obj, src, dts in objs:
         if os.path.isfile(obj):
-            taken |= address_taken(obj, src, titles)
-    taken &= titles
+            taken |= address_taken(obj, src, titles) & titles
+        for name in signal_handlers_in(src):
+            title = "%s:%s" % (src, name)
+            if title in titles or name in titles:
+                handlers.add(title if title in titles else name)
+    taken -= handlers
     found = []
     calls = {t: set() for t in titles}
     indirect_callers = set()
@@ -607,13 +741,21 @@ def stack_board(board, costs):
     callees = set()
     for t in titles:
         callees |= {c for k, c in calls[t] if k != "ext"}
-    roots = sorted(t for t in titles if t not in callees) or sorted(titles)
+    # The image's entry is main; without an image every uncalled function.
+    if have_image and "main" in titles:
+        roots = ["main"]
+    else:
+        roots = sorted(t for t in titles if t not in callees and t not in handlers) or sorted(titles)
     results = []
     for r in sorted(titles):
         if r not in memo:
             worst(r, [r])
+    # Every handler may interrupt the deepest point once, and handlers of
+    # different signals may nest (empty sa_mask): add them all.
+    sigframe = max(costs.get("<signal-frame>", 0), auxv_minsigstksz())
+    sig_extra = sum(sigframe + memo[h][0] + RED_ZONE for h in handlers)
     for r in roots:
-        results.append((memo[r][0] + RED_ZONE, r))
+        results.append((memo[r][0] + RED_ZONE + sig_extra, r))
     seen_cyc = set()
     for cyc in recursion:
         key = tuple(sorted(set(cyc)))
@@ -624,17 +766,23 @@ def stack_board(board, costs):
         found.append("%s: stack: recursion (unbounded stack): %s" %
                      (defined[cyc[0]][1] if cyc[0] in defined else "-", names))
 
-    def fmt(root):
-        total, path = memo[root]
-        total += RED_ZONE
+    def chain(root):
         parts = ["%s (%d)" % (defined[root][0], defined[root][2])]
-        for kind, c, nb in path:
+        for kind, c, nb in memo[root][1]:
             if kind == "ext":
-                parts.append("%s (extern, assumed %d)" % (c, nb))
+                parts.append("%s (extern, %d)" % (c, nb))
             else:
                 parts.append("%s%s (%d)" % ("[indirect] " if kind == "ind" else "",
                                             defined[c][0], nb))
-        return total, " -> ".join(parts) + " + %d B red zone" % RED_ZONE
+        return " -> ".join(parts)
+
+    def fmt(root):
+        total = memo[root][0] + RED_ZONE + sig_extra
+        text = chain(root) + " + %d B red zone" % RED_ZONE
+        for h in sorted(handlers):
+            text += "; + signal handler %s: %d B kernel frame + %s + %d B red zone" % (
+                defined[h][0], sigframe, chain(h), RED_ZONE)
+        return total, text
 
     results.sort(reverse=True)
     main = next((t for t in roots if t == "main"), None)
@@ -686,8 +834,8 @@ PAYLOAD_BYTE = re.compile(r"(\.|->)\s*data\s*(\[|\+(?!\+)|-(?![->]))|\*\s*\(?\s*
 BYTE_SHIFT = re.compile(r"\w\s*\[[^\]]*\][^;]*(<<|>>)\s*\(?\s*(8|16|24|32|40|48|56)u?\b|"
                         r"(<<|>>)\s*\(?\s*(8|16|24|32|40|48|56)u?\b[^;]*\w\s*\[[^\]]*\]")
 PREFIXES = [("app/", ("decu_",), ("main",)),
-            ("hal/", ("hal_",), ()),
-            ("model/", ("mdl_",), ()),
+            ("hal/", ("hal_",), ("main",)),
+            ("model/", ("mdl_",), ("main",)),
             ("sim_host/", ("rig_", "sim_"), ("main",))]
 
 
@@ -727,6 +875,45 @@ def nm(path, extra=()):
         if len(f) >= 2 and not line.endswith(":"):
             syms.append((f[0], f[1]))
     return syms
+
+
+def nm_sized(path):
+    """nm -P -S: [(symbol, type, size)] (size 0 when nm gives none)."""
+    r = run(["nm", "-P", "-S", path], stderr=subprocess.DEVNULL)
+    out = []
+    for line in r.stdout.splitlines():
+        f = line.split()
+        if len(f) >= 2 and not line.endswith(":"):
+            out.append((f[0], f[1], int(f[3], 16) if len(f) >= 4 else 0))
+    return out
+
+
+def nm_sized_many(objs):
+    """nm -P -S -A of many objects at once -> {object: [(symbol, type, size)]}."""
+    out = {o: [] for o in objs}
+    objs = [o for o in objs if os.path.isfile(o)]
+    for i in range(0, len(objs), 200):
+        r = run(["nm", "-P", "-S", "-A"] + objs[i:i + 200], stderr=subprocess.DEVNULL)
+        for line in r.stdout.splitlines():
+            head, _, rest = line.partition(": ")
+            f = rest.split()
+            if head in out and len(f) >= 2:
+                out[head].append((f[0], f[1], int(f[3], 16) if len(f) >= 4 else 0))
+    return out
+
+
+def nm_many(objs):
+    """nm -P -A of many objects at once -> {object: [(symbol, type)]}."""
+    out = {o: [] for o in objs}
+    for i in range(0, len(objs), 200):
+        chunk = objs[i:i + 200]
+        r = run(["nm", "-P", "-A"] + chunk, stderr=subprocess.DEVNULL)
+        for line in r.stdout.splitlines():
+            head, _, rest = line.partition(": ")
+            f = rest.split()
+            if head in out and len(f) >= 2:
+                out[head].append((f[0], f[1]))
+    return out
 
 
 def source_of_obj(objdir, obj):
@@ -779,28 +966,32 @@ def gate_borders():
         objdir = os.path.join(ROOT, o, "obj")
         if not os.path.isdir(objdir):
             continue
+        wanted = {}
         for d, _, names in os.walk(objdir):
             for name in sorted(names):
                 if not name.endswith(".o"):
                     continue
                 obj = os.path.join(d, name)
                 src = source_of_obj(objdir, obj)
-                if excluded(src):
+                if not excluded(src) and (is_fw(src) or any(src.startswith(p[0])
+                                                            for p in PREFIXES)):
+                    wanted[obj] = src
+        by_obj = nm_many(sorted(wanted))
+        for obj, src in sorted(wanted.items()):
+            syms = by_obj.get(obj, [])
+            if is_fw(src):
+                for s, t in syms:
+                    if t == "U" and s in ALLOCATOR:
+                        found.append("%s:0: borders: object %s references the allocator "
+                                     "(%s): firmware memory is static" % (src, rel(obj), s))
+            for prefix, want, allowed in PREFIXES:
+                if not src.startswith(prefix):
                     continue
-                syms = nm(obj)
-                if is_fw(src):
-                    for s, t in syms:
-                        if t == "U" and s in ALLOCATOR:
-                            found.append("%s:0: borders: object %s references the allocator "
-                                         "(%s): firmware memory is static" % (src, rel(obj), s))
-                for prefix, want, allowed in PREFIXES:
-                    if not src.startswith(prefix):
-                        continue
-                    for s, t in syms:
-                        if t in "TDBR" and not s.startswith(want) and s not in allowed:
-                            found.append("%s:0: borders: external symbol '%s' lacks the %s "
-                                         "prefix %s (make it static or rename)" %
-                                         (src, s, prefix, "/".join(want)))
+                for s, t in syms:
+                    if t in "TDBR" and not s.startswith(want) and s not in allowed:
+                        found.append("%s:0: borders: external symbol '%s' lacks the %s "
+                                     "prefix %s (make it static or rename)" %
+                                     (src, s, prefix, "/".join(want)))
         image = os.path.join(ROOT, o, "bin", "decu")
         if os.path.isfile(image):
             bad = sorted({s for s, t in nm(image) if PLANT_SYMS.match(s)})
@@ -830,7 +1021,7 @@ def cmd_coverage():
             say("FAIL coverage: build of %s failed" % b)
             return 1
     tests = make_var_cov("UNIT_TESTS", cov)
-    env = dict(os.environ, CMOCKA_MESSAGE_OUTPUT="stdout", PSSM_ROOT=ROOT,
+    env = dict(CLEAN_ENV, CMOCKA_MESSAGE_OUTPUT="stdout", PSSM_ROOT=ROOT,
                PSSM_BUILD=os.path.join(ROOT, cov), PSSM_SKIP_VM="1")
     nfail = 0
     for t in tests:
@@ -856,10 +1047,14 @@ def cmd_coverage():
     summ = os.path.join(cov, "coverage", "summary.json")
     filters = ["--filter", r"app/", "--filter", r"hal/",
                "--filter", re.escape(cov) + r"/[^/]+/gen/",
-               "--exclude", r".*/gen/test/"]  # generated test tables are test code
+               # generated test tables and fixtures are test code; hal/tools are
+               # host-side programs, not the image (and gcovr 5.2 cannot merge
+               # hal_bench.c, built once per backend with other line numbers).
+               "--exclude", r".*/gen/(.*/)?(test|fixture)/", "--exclude", r"hal/tools/"]
+    detail = os.path.join(cov, "coverage", "coverage.json")
     r = run(["gcovr", "-r", ROOT, "--object-directory", os.path.join(ROOT, cov)] + filters +
             ["--exclude-unreachable-branches", "--html-details", html,
-             "--json-summary", summ, "-s"])
+             "--json-summary", summ, "--json", detail, "-s"])
     if r.returncode != 0:
         say(r.stdout)
         say("FAIL coverage: gcovr failed")
@@ -872,6 +1067,28 @@ def cmd_coverage():
          s["branch_percent"], s["branch_covered"], s["branch_total"],
          s.get("function_percent", 0.0), s.get("function_covered", 0), s.get("function_total", 0),
          len(tests), len(scripts), html))
+    # Per part: the generated code is compiled per board (host for the unit
+    # tests, x86_uxbus for the rig), so each board's copy is its own part.
+    parts = {}
+    with open(os.path.join(ROOT, detail)) as f:
+        for fe in json.load(f)["files"]:
+            path = fe["file"]
+            m = re.match(re.escape(cov) + r"/([^/]+)/gen/(?:(fw|rig)/)?", path)
+            key = ("generated %s %s" % (m.group(1), m.group(2) or "headers") if m
+                   else path.split("/")[0] + "/")
+            p = parts.setdefault(key, [0, 0, 0, 0])
+            for ln in fe["lines"]:
+                if ln.get("gcovr/noncode") or ln.get("gcovr/excluded"):
+                    continue
+                p[1] += 1
+                p[0] += 1 if ln["count"] > 0 else 0
+                for br in ln["branches"]:
+                    p[3] += 1
+                    p[2] += 1 if br["count"] > 0 else 0
+    for key in sorted(parts):
+        lc, lt, bc, bt = parts[key]
+        say("coverage:   %-28s lines %5.1f%% (%d/%d), branches %5.1f%% (%d/%d)" %
+            (key, 100.0 * lc / max(lt, 1), lc, lt, 100.0 * bc / max(bt, 1), bc, bt))
     if nfail:
         say("FAIL coverage: %d test programs failed under coverage" % nfail)
         return 1
@@ -885,13 +1102,14 @@ def make_var_cov(var, cov):
 
 
 # ---------------------------------------------------------------------------
-def report(name, found):
+def report(name, found, t0=None):
+    took = "" if t0 is None else " (%.1f s)" % (time.monotonic() - t0)
     for f in found:
         say(f)
     if found:
-        say("FAIL %s: %d finding%s" % (name, len(found), "" if len(found) == 1 else "s"))
+        say("FAIL %s: %d finding%s%s" % (name, len(found), "" if len(found) == 1 else "s", took))
     else:
-        say("ok   %s" % name)
+        say("ok   %s%s" % (name, took))
     return not found
 
 
@@ -932,22 +1150,27 @@ def main(argv):
         say(__doc__)
         return 2
     results = []
-    results.append(("format-check", report("format-check", gate_format_check())))
-    built = report("build", gate_build())
-    results.append(("build", built))
+    start = time.monotonic()
+    t0 = time.monotonic()
+    results.append(("format-check", report("format-check", gate_format_check(), t0)))
+    t0 = time.monotonic()
+    results.append(("build", report("build", gate_build(), t0)))
     db = compile_commands()
     write_db(db, os.path.join(CHECK_DIR, "compile_commands.json"))
     for name, fn in [("cppcheck", gate_cppcheck), ("misra", gate_misra), ("tidy", gate_tidy),
                      ("analyzer", gate_analyzer)]:
-        results.append((name, report(name, fn(db))))
-    results.append(("stack", report("stack", gate_stack())))
-    results.append(("borders", report("borders", gate_borders())))
+        t0 = time.monotonic()
+        results.append((name, report(name, fn(db), t0)))
+    for name, fn in [("stack", gate_stack), ("borders", gate_borders)]:
+        t0 = time.monotonic()
+        results.append((name, report(name, fn(), t0)))
     bad = [n for n, ok in results if not ok]
     say("")
+    took = time.monotonic() - start
     if bad:
-        say("make check: FAILED gates: %s" % " ".join(bad))
+        say("make check: FAILED gates: %s (%.0f s)" % (" ".join(bad), took))
         return 1
-    say("make check: all %d gates passed" % len(results))
+    say("make check: all %d gates passed (%.0f s)" % (len(results), took))
     return 0
 
 
