@@ -60,3 +60,21 @@ void decu_log(decu_log_level_t level, const char *fmt, ...)
     ssize_t w = write(STDERR_FILENO, g_buf, len);
     (void)w;
 }
+
+void decu_console(int fd, const char *fmt, ...)
+{
+    static char buf[DECU_CONSOLE_MAX];
+    va_list ap;
+    va_start(ap, fmt);
+    const int n = vsnprintf(buf, DECU_CONSOLE_MAX, fmt, ap);
+    va_end(ap);
+    if (n <= 0) {
+        return;
+    }
+    size_t len = (size_t)n;
+    if (len >= DECU_CONSOLE_MAX) {
+        len = DECU_CONSOLE_MAX - 1u;
+    }
+    const ssize_t w = write(fd, buf, len);
+    (void)w; /* a console write that fails has nowhere to be reported */
+}

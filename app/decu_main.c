@@ -2,7 +2,7 @@
 #include <getopt.h>
 #include <stdbool.h>
 #include <signal.h>
-#include <stdio.h>
+#include <unistd.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -18,10 +18,10 @@ static void on_signal(int sig)
     g_app.stop = 1;
 }
 
-static void usage(FILE *fp)
+static void usage(int fd)
 {
-    (void)fprintf(
-        fp,
+    decu_console(
+        fd,
         "usage: decu --engine-bus IF [options]\n"
         "DECU firmware image of the PSSM engine simulator (board %s).\n"
         "\n"
@@ -67,8 +67,8 @@ static int copy_ifname(char *dst, const char *src)
 {
     const size_t n = strlen(src);
     if ((n == 0u) || (n >= DECU_IFNAME_MAX)) {
-        (void)fprintf(stderr, "decu: interface name '%s' is empty or longer than %u\n", src,
-                      DECU_IFNAME_MAX - 1u);
+        decu_console(STDERR_FILENO, "decu: interface name '%s' is empty or longer than %u\n", src,
+                     DECU_IFNAME_MAX - 1u);
         return -1;
     }
     (void)memcpy(dst, src, n + 1u);
@@ -80,8 +80,8 @@ static int parse_ms(const char *name, const char *arg, uint64_t min_ms, uint32_t
 {
     uint64_t v = 0u;
     if ((parse_u64(arg, &v) != 0) || (v < min_ms) || (v > 600000u)) {
-        (void)fprintf(stderr, "decu: --%s takes milliseconds (%llu..600000), not '%s'\n", name,
-                      (unsigned long long)min_ms, arg);
+        decu_console(STDERR_FILENO, "decu: --%s takes milliseconds (%llu..600000), not '%s'\n",
+                     name, (unsigned long long)min_ms, arg);
         return -1;
     }
     *out = (uint32_t)v;
@@ -126,7 +126,7 @@ static int parse_args(int argc, char **argv, decu_config_t *cfg)
             break;
         case 'n':
             if ((parse_u64(optarg, &v) != 0) || (v < 1u) || (v > 2u)) {
-                (void)fprintf(stderr, "decu: --engine takes 1 or 2, not '%s'\n", optarg);
+                decu_console(STDERR_FILENO, "decu: --engine takes 1 or 2, not '%s'\n", optarg);
                 status = 2;
             } else {
                 cfg->engine_id = (uint8_t)v;
@@ -138,14 +138,14 @@ static int parse_args(int argc, char **argv, decu_config_t *cfg)
             } else if (strcmp(optarg, "lockstep") == 0) {
                 cfg->clock_mode = DECU_CLOCK_LOCKSTEP;
             } else {
-                (void)fprintf(stderr, "decu: --clock takes realtime or lockstep, not '%s'\n",
-                              optarg);
+                decu_console(STDERR_FILENO, "decu: --clock takes realtime or lockstep, not '%s'\n",
+                             optarg);
                 status = 2;
             }
             break;
         case 'f':
             if (parse_u64(optarg, &cfg->max_frames) != 0) {
-                (void)fprintf(stderr, "decu: --frames takes a count, not '%s'\n", optarg);
+                decu_console(STDERR_FILENO, "decu: --frames takes a count, not '%s'\n", optarg);
                 status = 2;
             }
             break;
@@ -161,31 +161,32 @@ static int parse_args(int argc, char **argv, decu_config_t *cfg)
             break;
         case 'l':
             if (decu_log_parse_level(optarg, &cfg->log_level) != 0) {
-                (void)fprintf(stderr, "decu: --log-level takes error, warn, info or debug\n");
+                decu_console(STDERR_FILENO, "decu: --log-level takes error, warn, info or debug\n");
                 status = 2;
             }
             break;
         case 'V':
-            (void)printf("decu %s (rev %s, board %s, dbc %08x)\n", decu_version.version_str,
-                         decu_version.git_rev_str, decu_version.board, decu_version.dbc_hash);
+            decu_console(STDOUT_FILENO, "decu %s (rev %s, board %s, dbc %08x)\n",
+                         decu_version.version_str, decu_version.git_rev_str, decu_version.board,
+                         decu_version.dbc_hash);
             status = 0;
             break;
         case 'h':
-            usage(stdout);
+            usage(STDOUT_FILENO);
             status = 0;
             break;
         default:
-            usage(stderr);
+            usage(STDERR_FILENO);
             status = 2;
             break;
         }
     }
     if ((status < 0) && (optind < argc)) {
-        (void)fprintf(stderr, "decu: unexpected argument '%s'\n", argv[optind]);
+        decu_console(STDERR_FILENO, "decu: unexpected argument '%s'\n", argv[optind]);
         status = 2;
     }
     if ((status < 0) && (strlen(cfg->engine_if) == 0u)) {
-        (void)fprintf(stderr, "decu: --engine-bus is required (see --help)\n");
+        decu_console(STDERR_FILENO, "decu: --engine-bus is required (see --help)\n");
         status = 2;
     }
     return status;
