@@ -6,22 +6,22 @@
 /* Walsh & Fletcher eq. F3.23, dry air, cp in kJ/(kg K) as polynomial in T/1000. */
 #define A0 0.992313
 #define A1 0.236688
-#define A2 -1.852148
+#define A2 (-1.852148)
 #define A3 6.083152
-#define A4 -8.893933
+#define A4 (-8.893933)
 #define A5 7.097112
-#define A6 -3.234725
+#define A6 (-3.234725)
 #define A7 0.794571
-#define A8 -0.081873
+#define A8 (-0.081873)
 /* Walsh & Fletcher eq. F3.24, kerosene combustion products correction. */
-#define B0 -0.718874
+#define B0 (-0.718874)
 #define B1 8.747481
-#define B2 -15.863157
+#define B2 (-15.863157)
 #define B3 17.254096
-#define B4 -10.233795
+#define B4 (-10.233795)
 #define B5 3.081778
-#define B6 -0.361112
-#define B7 -0.003919
+#define B6 (-0.361112)
+#define B7 (-0.003919)
 
 #define TZ_MIN 0.15
 #define TZ_MAX 2.2
