@@ -33,28 +33,19 @@ static void send_frame(decu_app_t *app, uint32_t id, const uint8_t *data, int le
     }
 }
 
-static int table_row(uint32_t id)
+/* Protect (when the node table says so) and send one message of ours; ROW is
+ * its generated row index (PSSM_CAN_ENGINE_IO_DECU_ROW_*), which gives the
+ * identifier, the E2E flag and data id. */
+static void send_protected(decu_app_t *app, uint32_t row, uint8_t *buf, int len)
 {
-    for (uint32_t i = 0u; i < PSSM_CAN_ENGINE_IO_DECU_MSG_COUNT; i++) {
-        if (pssm_can_engine_io_decu_msgs[i].id == id) {
-            return (int)i;
-        }
-    }
-    return -1;
-}
-
-/* Pack, protect (when the table says so) and send one message of ours. */
-static void send_protected(decu_app_t *app, uint32_t id, uint8_t *buf, int len)
-{
-    const int row = table_row(id);
-    if ((row >= 0) && (len > 0) && (pssm_can_engine_io_decu_msgs[row].e2e != 0u)) {
-        if (pssm_e2e_protect(&app->e2e_tx[row], pssm_can_engine_io_decu_msgs[row].e2e_data_id, buf,
-                             (size_t)len) != 0) {
+    const pssm_can_msg_info_t *m = &pssm_can_engine_io_decu_msgs[row];
+    if ((len > 0) && (m->e2e != 0u)) {
+        if (pssm_e2e_protect(&app->e2e_tx[row], m->e2e_data_id, buf, (size_t)len) != 0) {
             app->cnt.tx_failed++;
             return;
         }
     }
-    send_frame(app, id, buf, len);
+    send_frame(app, m->id, buf, len);
 }
 
 static uint16_t sat_u16(uint64_t v)
@@ -72,12 +63,12 @@ static void send_version(decu_app_t *app)
     v.ver_patch = decu_version.patch;
     v.build_dirty = decu_version.dirty;
     v.dbc_hash = decu_version.dbc_hash;
-    send_protected(app, PSSM_CAN_DECU_VERSION_FRAME_ID, buf,
+    send_protected(app, PSSM_CAN_ENGINE_IO_DECU_ROW_DECU_VERSION, buf,
                    pssm_can_decu_version_pack(buf, &v, sizeof buf));
     struct pssm_can_decu_version_rev_t r;
     (void)pssm_can_decu_version_rev_init(&r);
     r.git_rev = decu_version.git_rev;
-    send_protected(app, PSSM_CAN_DECU_VERSION_REV_FRAME_ID, buf,
+    send_protected(app, PSSM_CAN_ENGINE_IO_DECU_ROW_DECU_VERSION_REV, buf,
                    pssm_can_decu_version_rev_pack(buf, &r, sizeof buf));
 }
 
@@ -90,7 +81,7 @@ static void send_tm_currents(decu_app_t *app)
     m.abfcu_z0_ma = pssm_can_decu_tm_currents_abfcu_z0_ma_encode(app->out.abfcu_ma);
     m.vacu_ma = pssm_can_decu_tm_currents_vacu_ma_encode(app->out.vacu_ma);
     m.nacu_ma = pssm_can_decu_tm_currents_nacu_ma_encode(app->out.nacu_ma);
-    send_protected(app, PSSM_CAN_DECU_TM_CURRENTS_FRAME_ID, buf,
+    send_protected(app, PSSM_CAN_ENGINE_IO_DECU_ROW_DECU_TM_CURRENTS, buf,
                    pssm_can_decu_tm_currents_pack(buf, &m, sizeof buf));
 }
 
@@ -109,7 +100,7 @@ static void send_exec_stats(decu_app_t *app)
     s.exec_max_us = (mx > max13) ? max13 : (uint16_t)mx;
     s.jitter_max_us = (jt > max13) ? max13 : (uint16_t)jt;
     s.overruns = (app->exec.overruns > 4095u) ? (uint16_t)4095u : (uint16_t)app->exec.overruns;
-    send_protected(app, PSSM_CAN_DECU_EXEC_STATS_FRAME_ID, buf,
+    send_protected(app, PSSM_CAN_ENGINE_IO_DECU_ROW_DECU_EXEC_STATS, buf,
                    pssm_can_decu_exec_stats_pack(buf, &s, sizeof buf));
     app->window.min_ns = UINT64_MAX;
     app->window.max_ns = 0u;
@@ -127,7 +118,7 @@ static void send_sync_ack(decu_app_t *app)
     a.exec_us = sat_u16(app->last_exec_us);
     a.overruns = (app->exec.overruns > 255u) ? (uint8_t)255u : (uint8_t)app->exec.overruns;
     a.sim_mode_echo = app->sim_mode;
-    send_protected(app, PSSM_CAN_DECU_SYNC_ACK_FRAME_ID, buf,
+    send_protected(app, PSSM_CAN_ENGINE_IO_DECU_ROW_DECU_SYNC_ACK, buf,
                    pssm_can_decu_sync_ack_pack(buf, &a, sizeof buf));
 }
 
@@ -266,8 +257,8 @@ static void task_io_in(void *ctx, uint64_t k)
     decu_app_t *app = ctx;
     (void)k;
     (void)drain(app, false);
-    const int row = pssm_e2e_rx_find(&app->e2e_rx, PSSM_CAN_ENG_SPEEDS_FRAME_ID, false);
-    app->in.speeds_valid = pssm_e2e_rx_valid(&app->e2e_rx, row);
+    app->in.speeds_valid =
+        pssm_e2e_rx_valid(&app->e2e_rx, (int)PSSM_CAN_ENGINE_IO_DECU_ROW_ENG_SPEEDS);
     decu_acft_receive(&app->acft);
 }
 
