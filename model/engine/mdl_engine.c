@@ -51,6 +51,21 @@ void mdl_engine_data_defaults(mdl_engine_data_t *d)
     d->tbt_cool_eff = 0.5;
     d->n1_ref_rpm = d->des_n1_rpm = 10000.0;
     d->n2_ref_rpm = d->des_n2_rpm = 15000.0;
+    /* transient defaults (data file groups starter, ignition, soakage) */
+    d->drag_bearing_frac = 0.3;
+    d->starter_stall_nm = 0.0;
+    d->starter_free_n2_pct = 60.0;
+    d->starter_cutout_n2_pct = 50.0;
+    d->ign_n2_min_pct = 10.0;
+    d->far_lightoff_min = 0.006;
+    d->far_lightoff_max = 0.06;
+    d->far_extinction = 0.003;
+    d->soak_on = false;
+    d->soak_flow_exp = 0.8;
+    for (int k = 0; k < MDL_SOAK_N; ++k) {
+        d->soak_mcp_jpk[k] = 1e4;
+        d->soak_tau_s[k] = 3.0;
+    }
 }
 
 /* ---------------- sizing ---------------- */
@@ -144,7 +159,7 @@ static int size_engine(mdl_engine_t *e, char *err, size_t err_len)
     mdl_mix_streams(&s4, &h.bleed[MDL_BLEED_HPT_IN], &s41);
     z->st_des[MDL_ST_41] = s41;
     z->t41_des_k = s41.tt_k;
-    double pw_hpt = (h.pw_w + d->pw_offtake_des_w) / d->eta_mech_hp;
+    double pw_hpt = (h.pw_w + d->pw_offtake_des_w + d->drag_hp_w) / d->eta_mech_hp;
     double pr_hpt = turbine_pr_for_work(&s41, pw_hpt / s41.w_kgps, d->des_eta_hpt);
     {
         const mdl_map_t *m = &d->map_hpt;
@@ -162,7 +177,7 @@ static int size_engine(mdl_engine_t *e, char *err, size_t err_len)
     z->st_des[MDL_ST_45] = th.out;
     z->t45_des_k = th.out.tt_k;
     /* LPT */
-    double pw_lpt = f.pw_w / d->eta_mech_lp;
+    double pw_lpt = (f.pw_w + d->drag_lp_w) / d->eta_mech_lp;
     double pr_lpt = turbine_pr_for_work(&th.out, pw_lpt / th.out.w_kgps, d->des_eta_lpt);
     {
         const mdl_map_t *m = &d->map_lpt;
@@ -762,8 +777,23 @@ static int check_inputs(const mdl_engine_t *e, const mdl_engine_in_t *in, mdl_so
     return 0;
 }
 
+static int solve_steady_inner(mdl_engine_t *e, const mdl_engine_in_t *in, bool warm,
+                              mdl_engine_out_t *out, mdl_solve_status_t *st);
+
 int mdl_engine_solve_steady(mdl_engine_t *e, const mdl_engine_in_t *in, bool warm,
                             mdl_engine_out_t *out, mdl_solve_status_t *st)
+{
+    /* steady rows: the transient mode's shaft dynamics and unlit burner are
+     * suspended for the steady solve and restored after it */
+    bool ta = e->trans.active;
+    e->trans.active = false;
+    int rc = solve_steady_inner(e, in, warm, out, st);
+    e->trans.active = ta;
+    return rc;
+}
+
+static int solve_steady_inner(mdl_engine_t *e, const mdl_engine_in_t *in, bool warm,
+                              mdl_engine_out_t *out, mdl_solve_status_t *st)
 {
     if (check_inputs(e, in, st) != 0) {
         memset(out, 0, sizeof *out);
@@ -904,6 +934,8 @@ int mdl_engine_solve_fixed_speeds(mdl_engine_t *e, const mdl_engine_in_t *in, do
     normalise(e, xn, x, true);
     x[X_WF] = in->wf_kgps;
     x[X_A8] = in->a8_m2;
+    bool ta = e->trans.active;
+    e->trans.active = false;
     e->fixed_speeds = true;
     e->n1_fixed_rel = n1_rpm / e->data.des_n1_rpm;
     e->n2_fixed_rel = n2_rpm / e->data.des_n2_rpm;
@@ -912,5 +944,22 @@ int mdl_engine_solve_fixed_speeds(mdl_engine_t *e, const mdl_engine_in_t *in, do
     int rc = mdl_solver_newton(e, x, 60, 1e-9, st);
     finish_outputs(e, x, out);
     e->fixed_speeds = false;
+    e->trans.active = ta;
     return rc;
+}
+
+void mdl_engine_set_boundary(mdl_engine_t *e, const mdl_engine_in_t *in)
+{
+    set_boundary(e, in);
+}
+
+void mdl_engine_finish_outputs(mdl_engine_t *e, const double *x, mdl_engine_out_t *o)
+{
+    finish_outputs(e, x, o);
+}
+
+int mdl_engine_check_inputs(const mdl_engine_t *e, const mdl_engine_in_t *in,
+                            mdl_solve_status_t *st)
+{
+    return check_inputs(e, in, st);
 }

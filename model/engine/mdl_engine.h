@@ -17,6 +17,7 @@
 #define MDL_MAX_BLEEDS    6
 #define MDL_TAB_MAX       16
 #define MDL_NAME_LEN      64
+#define MDL_NX_MAX        72
 
 /* ----- component map (compressor: beta = R-line; turbine: beta = map PR) ---- */
 typedef struct {
@@ -113,6 +114,19 @@ typedef struct {
     mdl_bleed_def_t bleeds[MDL_MAX_BLEEDS];
     /* inertias (transient issue) */
     double j_lp_kgm2, j_hp_kgm2;
+    /* transient mode (issue 5): spool drag, starter, ignition, heat soakage */
+    double drag_lp_w, drag_hp_w; /* bearing + windage power at design speed */
+    double drag_bearing_frac;    /* share linear in speed (bearings); rest ~ N^3 (windage) */
+    double starter_stall_nm;     /* air-turbine starter torque at the HP shaft, N2 = 0 */
+    double starter_free_n2_pct;  /* N2 at which the starter turbine runs free */
+    double starter_cutout_n2_pct;
+    double ign_n2_min_pct;                     /* igniters light only above this N2 */
+    double far_lightoff_min, far_lightoff_max; /* burner FAR band for light-off */
+    double far_extinction;                     /* lean extinction (flame-out) FAR */
+    bool soak_on;
+    double soak_flow_exp;   /* film coefficient ~ (W/W_des)^exp */
+    double soak_mcp_jpk[3]; /* metal heat capacity: burner, HPT, LPT */
+    double soak_tau_s[3];   /* time constant at design flow */
     /* maps */
     mdl_map_t map_fan, map_hpc, map_hpt, map_lpt;
     /* schedules */
@@ -205,7 +219,58 @@ typedef struct {
 struct mdl_solver;
 struct mdl_guess_table;
 
-#define MDL_NX_MAX 72
+/* ----- transient mode (mdl_engine_trans.c, docs/engine.md "Transient") ----- */
+enum { MDL_SOAK_BURNER = 0, MDL_SOAK_HPT, MDL_SOAK_LPT, MDL_SOAK_N };
+
+/* malfunction hooks (all zero = healthy) */
+typedef struct {
+    double starter_torque_factor; /* 0: nominal; else multiplies the starter torque */
+    bool force_flameout;          /* extinguish the burner now (relight needs igniters) */
+    double hpc_eff_delta;         /* HPC efficiency change (e.g. -0.03) */
+    double hpc_flow_delta;        /* HPC flow capacity change (e.g. -0.03) */
+} mdl_malf_t;
+
+typedef struct {
+    double alt_m, mach, disa_k;
+    double wf_kgps, wfr_kgps, vigv_deg, a8_m2; /* actuator positions */
+    double pw_offtake_w;
+    double starter_cmd;   /* starter air valve 0..1 (torque from the starter's curve) */
+    bool igniters;        /* igniters energised */
+    bool hp_shutoff_open; /* false: HP fuel shut-off closed, no main fuel */
+    mdl_malf_t malf;
+} mdl_trans_in_t;
+
+typedef struct {
+    mdl_engine_out_t eng;                /* every steady-state output */
+    double dn1_rpm_per_s, dn2_rpm_per_s; /* state derivatives */
+    double t_metal_k[MDL_SOAK_N], dt_metal_k_per_s[MDL_SOAK_N], q_soak_w[MDL_SOAK_N];
+    double pw_starter_w, pw_drag_lp_w, pw_drag_hp_w;
+    bool flame_on, starter_engaged;
+} mdl_trans_out_t;
+
+typedef struct {
+    long steps, budget_hits, refreshes, iterations, passes, fallbacks;
+    int last_iterations, last_refreshes;
+    double last_resid;
+} mdl_trans_stats_t;
+
+typedef struct {
+    bool active; /* the shaft rows hold the spool dynamics */
+    double dt_s; /* step of the current evaluation */
+    double n1_old_rel, n2_old_rel;
+    bool flame_on;
+    double t_metal_k[MDL_SOAK_N];
+    mdl_trans_in_t in;
+    double x[MDL_NX_MAX], x_prev[MDL_NX_MAX]; /* physical unknowns of the last two steps */
+    unsigned jac_stamp;                       /* solver Jacobian stamp after our last step */
+    double jac_dt_s;                          /* step size the carried Jacobian was built for */
+    bool broyden;                             /* Schubert updates between refreshes (default on) */
+    int max_iter;                             /* iteration budget per step (5) */
+    double tol;                               /* scaled residual tolerance */
+    double refresh_ratio;                     /* refresh when |r| contracts less than this */
+    double pw_starter_w, pw_drag_w[2], q_soak_w[MDL_SOAK_N];
+    mdl_trans_stats_t stats;
+} mdl_trans_state_t;
 
 /* sized engine (design scalars) */
 typedef struct {
@@ -255,6 +320,7 @@ typedef struct {
     double n1_fixed_rel, n2_fixed_rel;
     bool use_guess_table; /* false while the table itself is being built */
     bool have_last;
+    mdl_trans_state_t trans; /* transient mode state */
 } mdl_engine_t;
 
 /* data defaults, then the loader (mdl_engine_data.c) fills a struct */
@@ -278,6 +344,22 @@ int mdl_engine_solve_steady(mdl_engine_t *e, const mdl_engine_in_t *in, bool war
  * each spool).  Handles mode only.  Starts from the last converged point. */
 int mdl_engine_solve_fixed_speeds(mdl_engine_t *e, const mdl_engine_in_t *in, double n1_rpm,
                                   double n2_rpm, mdl_engine_out_t *out, mdl_solve_status_t *st);
+
+/* ----- transient mode ----- */
+/* Start the transient from a steady point (any mode: the actuator positions
+ * of the solution become the held inputs in *tin).  Speeds and metal
+ * temperatures take their steady values; the Jacobian of the transient
+ * system at dt_s is built and factorised here, so the first step is cheap.
+ * 0 ok, -1 steady point not converged, -2 bad input. */
+int mdl_engine_trans_init(mdl_engine_t *e, const mdl_engine_in_t *steady_in, double dt_s,
+                          mdl_trans_in_t *tin, mdl_trans_out_t *out, mdl_solve_status_t *st);
+/* One step of dt_s: implicit Euler on N1, N2 with the gas path matched at
+ * the end of the step, at most trans.max_iter Newton iterations on the
+ * carried Jacobian.  Returns 0 converged, 1 budget exhausted (carried on from
+ * the best estimate, counted), -2 bad input (state unchanged). */
+int mdl_engine_trans_step(mdl_engine_t *e, const mdl_trans_in_t *in, double dt_s,
+                          mdl_trans_out_t *out, mdl_solve_status_t *st);
+void mdl_trans_in_defaults(mdl_trans_in_t *in);
 
 /* Inputs that reproduce the design point (handles mode). */
 void mdl_engine_design_inputs(const mdl_engine_t *e, mdl_engine_in_t *in);

@@ -98,6 +98,24 @@ void mdl_nozzle_kernel(const mdl_station_t *in, double a8_m2, double cd, double 
                        double a9_a8_max, double p_amb_pa, mdl_noz_res_t *r);
 double mdl_afterbody_drag(const mdl_engine_data_t *d, double mach, double q_pa, double a9_m2);
 
+/* ---- spools (mdl_spool.c): drag, starter, acceleration power ---- */
+double mdl_spool_drag_w(double p_des_w, double bearing_frac, double n_rel);
+/* air-turbine starter torque at the HP shaft (N m), >= 0 (over-running clutch) */
+double mdl_spool_starter_nm(const mdl_engine_data_t *d, double cmd, double factor, double n2_pct);
+/* transient shaft terms added to the net power (drag is in the net power,
+ * steady state included): starter - J w dw/dt, implicit Euler over trans.dt_s */
+double mdl_spool_hp_extra_w(mdl_engine_t *e, double n2_rel);
+double mdl_spool_lp_extra_w(mdl_engine_t *e, double n1_rel);
+
+/* ---- heat soakage (mdl_soak.c) ---- */
+/* heat flow gas -> metal of component k from gas stream g (0 when off) */
+double mdl_soak_heat_w(const mdl_engine_t *e, int k, const mdl_station_t *g);
+/* remove q from the stream's enthalpy */
+void mdl_soak_apply(mdl_station_t *s, double q_w);
+/* metal temperature after dt (exact exponential of the first-order lag) */
+double mdl_soak_update(const mdl_engine_t *e, int k, double t_metal_k, const mdl_station_t *g,
+                       double dt_s);
+
 /* ---- schedules (mdl_sched.c) ---- */
 double mdl_sched_n1c_demand(const mdl_sched_t *s, double pla_deg);
 double mdl_sched_vigv(const mdl_sched_t *s, double n1c_pct);

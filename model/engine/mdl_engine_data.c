@@ -60,6 +60,16 @@ static config_setting_t *group(ctx_t *c, const config_setting_t *g, const char *
 }
 
 /* number with range check; opt: absent keeps *v */
+/* optional group: NULL when absent, error when not a group */
+static config_setting_t *opt_group(ctx_t *c, const config_setting_t *g, const char *key)
+{
+    config_setting_t *s = config_setting_get_member(g, key);
+    if (!s) {
+        return NULL;
+    }
+    return group(c, g, key);
+}
+
 static void num(ctx_t *c, const config_setting_t *g, const char *key, double *v, double lo,
                 double hi, int opt)
 {
@@ -412,6 +422,39 @@ int mdl_engine_data_load(const char *path, mdl_engine_data_t *d, char *err, size
     num(&c, sh, "eta_mech_lp", &d->eta_mech_lp, 0.5, 1, 0);
     num(&c, sh, "j_lp_kgm2", &d->j_lp_kgm2, 1e-3, 1e3, 0);
     num(&c, sh, "j_hp_kgm2", &d->j_hp_kgm2, 1e-3, 1e3, 0);
+    num(&c, sh, "drag_lp_w", &d->drag_lp_w, 0, 1e7, 1);
+    num(&c, sh, "drag_hp_w", &d->drag_hp_w, 0, 1e7, 1);
+    num(&c, sh, "drag_bearing_frac", &d->drag_bearing_frac, 0, 1, 1);
+    /* transient groups: optional, defaults in mdl_engine_data_defaults() */
+    config_setting_t *so = e ? opt_group(&c, e, "starter") : NULL;
+    num(&c, so, "stall_torque_nm", &d->starter_stall_nm, 0, 1e4, 0);
+    num(&c, so, "free_n2_pct", &d->starter_free_n2_pct, 5, 150, 0);
+    num(&c, so, "cutout_n2_pct", &d->starter_cutout_n2_pct, 5, 100, 1);
+    config_setting_t *ig = e ? opt_group(&c, e, "ignition") : NULL;
+    num(&c, ig, "n2_min_pct", &d->ign_n2_min_pct, 0, 100, 0);
+    num(&c, ig, "far_lightoff_min", &d->far_lightoff_min, 0, 0.2, 0);
+    num(&c, ig, "far_lightoff_max", &d->far_lightoff_max, 0, 0.5, 0);
+    num(&c, ig, "far_extinction", &d->far_extinction, 0, 0.2, 0);
+    if (ig && !c.failed && d->far_lightoff_max <= d->far_lightoff_min) {
+        fail(&c, ig, "engine.ignition.far_lightoff_max", "must exceed far_lightoff_min");
+    }
+    config_setting_t *sk = e ? opt_group(&c, e, "soakage") : NULL;
+    if (sk && !c.failed) {
+        config_setting_t *en = config_setting_get_member(sk, "enabled");
+        if (!en || config_setting_type(en) != CONFIG_TYPE_BOOL) {
+            fail(&c, en ? en : sk, "engine.soakage.enabled",
+                 en ? "must be true or false" : "missing");
+        } else {
+            d->soak_on = config_setting_get_bool(en) != 0;
+        }
+        num(&c, sk, "flow_exponent", &d->soak_flow_exp, 0, 2, 1);
+        static const char *const part[MDL_SOAK_N] = {"burner", "hpt", "lpt"};
+        for (int k = 0; k < MDL_SOAK_N; ++k) {
+            config_setting_t *pg = c.failed ? NULL : group(&c, sk, part[k]);
+            num(&c, pg, "mcp_jpk", &d->soak_mcp_jpk[k], 1, 1e8, 0);
+            num(&c, pg, "tau_s", &d->soak_tau_s[k], 0.01, 1e4, 0);
+        }
+    }
     config_setting_t *vg = e ? group(&c, e, "vigv") : NULL;
     num(&c, vg, "dwc_per_deg", &d->vigv_dwc_per_deg, -0.1, 0.1, 0);
     num(&c, vg, "dpr_per_deg", &d->vigv_dpr_per_deg, -0.1, 0.1, 0);

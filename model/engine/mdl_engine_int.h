@@ -43,6 +43,17 @@ void mdl_solver_outputs(mdl_engine_t *e, const double *x, mdl_engine_out_t *out)
 xkind_t mdl_solver_kind(int i);
 double mdl_solver_scale(const mdl_engine_t *e, int i);
 int mdl_station_of_tear(int t);
+/* real-time Newton (transient): carry = start on the previous Jacobian */
+int mdl_solver_newton_rt(mdl_engine_t *e, double *x, int max_iter, double tol, bool carry,
+                         bool broyden, double refresh_ratio, mdl_solve_status_t *st);
+/* Jacobian by finite differences at x and its factorisation (init of the transient) */
+int mdl_solver_prepare(mdl_engine_t *e, double *x);
+unsigned mdl_solver_jac_stamp(const mdl_engine_t *e);
+/* point set-up and outputs (mdl_engine.c), shared with mdl_engine_trans.c */
+void mdl_engine_set_boundary(mdl_engine_t *e, const mdl_engine_in_t *in);
+void mdl_engine_finish_outputs(mdl_engine_t *e, const double *x, mdl_engine_out_t *o);
+int mdl_engine_check_inputs(const mdl_engine_t *e, const mdl_engine_in_t *in,
+                            mdl_solve_status_t *st);
 /* physical unknowns of the last converged point (benchmarks, transient start) */
 void mdl_engine_last_x(mdl_engine_t *e, double *x);
 

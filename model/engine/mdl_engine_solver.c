@@ -82,6 +82,8 @@ struct mdl_solver {
     double jdx[NX], rown[NX];
     int perm[NX], iperm[NX]; /* residual row -> matrix row (and back) */
     int refactor_count, factor_count;
+    unsigned jac_stamp; /* incremented by every finite-difference Jacobian */
+    double xbest[NX], rbest[NX];
     char rname[NX][24];
 };
 
@@ -274,8 +276,15 @@ static void blk_burn(mdl_engine_t *e, const double *x, double *r, mdl_engine_out
     mdl_station_t in = xst(x, T_3), out;
     double eta = mdl_burner_efficiency(e, &in);
     double wf = x[X_WF] > 0.0 ? x[X_WF] : 0.0;
+    if (e->trans.active && !e->trans.flame_on) {
+        eta = 0.0; /* unlit: the fuel passes unburnt */
+    }
     mdl_burner_kernel(&in, wf, eta, e->data.lhv_jpkg,
                       mdl_duct_loss(e->data.dp_burner, e->size.wc3_des, &in), &out);
+    double q = mdl_soak_heat_w(e, MDL_SOAK_BURNER, &out);
+    if (q != 0.0) {
+        mdl_soak_apply(&out, q);
+    }
     rst(e, r, R_ST4, &out, x, T_4);
     if (o) {
         o->eta_burner = eta;
@@ -294,10 +303,22 @@ static void blk_hpt(mdl_engine_t *e, const double *x, double *r, mdl_engine_out_
     mdl_turb_res_t t;
     mdl_turbine_eval(e, true, &in, &c1, &c2, x[X_N2], x[X_BH], &t);
     r[R_HPT_FLOW] = (t.wmap_kgps - t.rotor_in.w_kgps) / e->size.st_des[MDL_ST_41].w_kgps;
-    double hp_net = t.pw_w * e->data.eta_mech_hp - x[X_PWHPC] - e->in.pw_offtake_w;
-    /* steady scheme: power balance; fixed-speed (transient) scheme: N2 given,
-     * the imbalance is an output (torque = P / omega) */
-    r[R_HP_SHAFT] = e->fixed_speeds ? x[X_N2] - e->n2_fixed_rel : hp_net / e->size.pw_hpc_des_w;
+    double hp_net = t.pw_w * e->data.eta_mech_hp - x[X_PWHPC] - e->in.pw_offtake_w -
+                    mdl_spool_drag_w(e->data.drag_hp_w, e->data.drag_bearing_frac, x[X_N2]);
+    /* steady scheme: power balance; fixed-speed scheme: N2 given, the
+     * imbalance is an output; transient scheme: implicit Euler on the spool,
+     * J w (w - w_old) / dt = net power (drag included) + starter */
+    if (e->fixed_speeds) {
+        r[R_HP_SHAFT] = x[X_N2] - e->n2_fixed_rel;
+    } else if (e->trans.active) {
+        r[R_HP_SHAFT] = (hp_net + mdl_spool_hp_extra_w(e, x[X_N2])) / e->size.pw_hpc_des_w;
+    } else {
+        r[R_HP_SHAFT] = hp_net / e->size.pw_hpc_des_w;
+    }
+    double q = mdl_soak_heat_w(e, MDL_SOAK_HPT, &t.rotor_in);
+    if (q != 0.0) {
+        mdl_soak_apply(&t.out, q);
+    }
     rst(e, r, R_ST45, &t.out, x, T_45);
     if (o) {
         o->st[MDL_ST_41] = t.rotor_in;
@@ -318,8 +339,19 @@ static void blk_lpt(mdl_engine_t *e, const double *x, double *r, mdl_engine_out_
     mdl_turb_res_t t;
     mdl_turbine_eval(e, false, &in, &none, &c3, x[X_N1], x[X_BL], &t);
     r[R_LPT_FLOW] = (t.wmap_kgps - t.rotor_in.w_kgps) / e->size.st_des[MDL_ST_45].w_kgps;
-    double lp_net = t.pw_w * e->data.eta_mech_lp - x[X_PWFAN];
-    r[R_LP_SHAFT] = e->fixed_speeds ? x[X_N1] - e->n1_fixed_rel : lp_net / e->size.pw_fan_des_w;
+    double lp_net = t.pw_w * e->data.eta_mech_lp - x[X_PWFAN] -
+                    mdl_spool_drag_w(e->data.drag_lp_w, e->data.drag_bearing_frac, x[X_N1]);
+    if (e->fixed_speeds) {
+        r[R_LP_SHAFT] = x[X_N1] - e->n1_fixed_rel;
+    } else if (e->trans.active) {
+        r[R_LP_SHAFT] = (lp_net + mdl_spool_lp_extra_w(e, x[X_N1])) / e->size.pw_fan_des_w;
+    } else {
+        r[R_LP_SHAFT] = lp_net / e->size.pw_fan_des_w;
+    }
+    double q = mdl_soak_heat_w(e, MDL_SOAK_LPT, &t.rotor_in);
+    if (q != 0.0) {
+        mdl_soak_apply(&t.out, q);
+    }
     rst(e, r, R_ST5, &t.out, x, T_5);
     if (o) {
         o->lpt_pr = t.pr;
@@ -824,6 +856,7 @@ static int jacobian(mdl_engine_t *e, double *x, const double *r0, int *passes_x1
         }
     }
     *passes_x100 += evals * 100 / B_COUNT;
+    s->jac_stamp++;
     return 0;
 }
 
@@ -908,7 +941,16 @@ static double norminf(const double *r, int *arg)
     return v;
 }
 
-int mdl_solver_newton(mdl_engine_t *e, double *x, int max_iter, double tol, mdl_solve_status_t *st)
+unsigned mdl_solver_jac_stamp(const mdl_engine_t *e)
+{
+    return e->solver->jac_stamp;
+}
+
+/* Newton core.  carry: start on the Jacobian (and factorisation) left by the
+ * previous call instead of refreshing it; broyden / refresh_ratio as in
+ * mdl_solver_opts_t.  x returns the iterate of smallest residual. */
+static int newton_core(mdl_engine_t *e, double *x, int max_iter, double tol, bool carry,
+                       bool broyden, double refresh_ratio, mdl_solve_status_t *st)
 {
     struct mdl_solver *s = e->solver;
     int passes_x100 = 0;
@@ -924,7 +966,9 @@ int mdl_solver_newton(mdl_engine_t *e, double *x, int max_iter, double tol, mdl_
     mdl_solver_residual(e, x, s->r);
     passes_x100 += 100;
     double f = norm2(s->r);
-    bool refresh = true;
+    double fbest = f;
+    memcpy(s->xbest, x, sizeof(double) * NX);
+    bool refresh = !(carry && s->num);
     int it;
     for (it = 0; it < max_iter; ++it) {
         int worst;
@@ -989,19 +1033,29 @@ int mdl_solver_newton(mdl_engine_t *e, double *x, int max_iter, double tol, mdl_
             break;
         }
         double ratio = sqrt(fnew / (f > 0.0 ? f : 1e-300));
-        bool poor = !(ratio < e->solver_opts.refresh_ratio);
-        if (e->solver_opts.broyden && !poor) {
+        bool poor = !(ratio < refresh_ratio);
+        if (broyden && !poor) {
             schubert_update(e, x, s->xt, s->r, s->rt);
         }
         memcpy(x, s->xt, sizeof(double) * NX);
         memcpy(s->r, s->rt, sizeof(double) * NX);
         f = fnew;
+        if (f < fbest) {
+            fbest = f;
+            memcpy(s->xbest, x, sizeof(double) * NX);
+        }
         /* refresh by finite differences when the step contracted poorly;
          * otherwise keep the (Broyden-updated) Jacobian */
         refresh = poor;
-        if (!refresh && e->solver_opts.broyden && factor(e) != 0) {
+        if (!refresh && broyden && factor(e) != 0) {
             refresh = true;
         }
+    }
+    if (!st->converged && fbest < f) {
+        memcpy(x, s->xbest, sizeof(double) * NX); /* best estimate */
+        mdl_solver_residual(e, x, s->r);
+        passes_x100 += 100;
+        st->max_resid = norminf(s->r, &st->worst_index);
     }
     st->iterations = it;
     st->passes = passes_x100 / 100;
@@ -1012,6 +1066,27 @@ int mdl_solver_newton(mdl_engine_t *e, double *x, int max_iter, double tol, mdl_
                  s->rname[st->worst_index], st->max_resid);
     }
     return st->converged ? 0 : -1;
+}
+
+int mdl_solver_newton(mdl_engine_t *e, double *x, int max_iter, double tol, mdl_solve_status_t *st)
+{
+    return newton_core(e, x, max_iter, tol, false, e->solver_opts.broyden,
+                       e->solver_opts.refresh_ratio, st);
+}
+
+int mdl_solver_prepare(mdl_engine_t *e, double *x)
+{
+    struct mdl_solver *s = e->solver;
+    int p = 0;
+    mdl_solver_residual(e, x, s->r);
+    jacobian(e, x, s->r, &p);
+    return factor(e);
+}
+
+int mdl_solver_newton_rt(mdl_engine_t *e, double *x, int max_iter, double tol, bool carry,
+                         bool broyden, double refresh_ratio, mdl_solve_status_t *st)
+{
+    return newton_core(e, x, max_iter, tol, carry, broyden, refresh_ratio, st);
 }
 
 void mdl_engine_klu_counts(const mdl_engine_t *e, int *factors, int *refactors)

@@ -15,6 +15,9 @@ void mdl_hpc_eval(const mdl_engine_t *e, const mdl_station_t *in, double n2_rel,
     mdl_map_surge(&d->map_hpc, spd, &wcs, &prs);
     r->nc_map = spd;
     r->wc_kgps = sc->s_wc * wc;
+    if (e->trans.active) { /* malfunction hook: degraded compressor */
+        r->wc_kgps *= 1.0 + e->trans.in.malf.hpc_flow_delta;
+    }
     r->wmap_kgps = r->wc_kgps * (in->pt_pa / 101325.0) / sqrt(in->tt_k / 288.15);
     r->pr = 1.0 + sc->s_pr * (pr - 1.0);
     if (r->pr < 1.0001) {
@@ -22,6 +25,9 @@ void mdl_hpc_eval(const mdl_engine_t *e, const mdl_station_t *in, double n2_rel,
     }
     double pr_surge = 1.0 + sc->s_pr * (prs - 1.0);
     r->eff = sc->s_eff * eff;
+    if (e->trans.active) {
+        r->eff += e->trans.in.malf.hpc_eff_delta;
+    }
     if (r->eff < 0.2) {
         r->eff = 0.2;
     }

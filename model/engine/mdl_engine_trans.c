@@ -1,0 +1,222 @@
+/*
+ * Transient (state-space) mode of the engine model.
+ *
+ * States: N1, N2 (and the three metal temperatures when heat soakage is on),
+ * plus the burner flame flag.  Each step solves the same 60 x 60 matching
+ * problem as the steady state with the two shaft rows replaced by the
+ * implicit-Euler spool equations (mdl_spool.c), on the Jacobian carried from
+ * the previous step (Schubert/Broyden updates, finite-difference refresh only
+ * when a Newton step contracts poorly), within a fixed iteration budget.
+ * Zero allocations per step.  docs/engine.md, "Transient mode".
+ */
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "mdl_engine_comp.h"
+#include "mdl_engine_int.h"
+
+void mdl_trans_in_defaults(mdl_trans_in_t *in)
+{
+    memset(in, 0, sizeof *in);
+    in->hp_shutoff_open = true;
+}
+
+static void op_of(const mdl_engine_t *e, const mdl_trans_in_t *in, mdl_engine_in_t *op)
+{
+    (void)e;
+    memset(op, 0, sizeof *op);
+    op->alt_m = in->alt_m;
+    op->mach = in->mach;
+    op->disa_k = in->disa_k;
+    op->mode = MDL_MODE_HANDLES;
+    op->wf_kgps = in->hp_shutoff_open ? in->wf_kgps : 0.0;
+    op->wfr_kgps = in->wfr_kgps;
+    op->vigv_deg = in->vigv_deg;
+    op->a8_m2 = in->a8_m2;
+    op->pw_offtake_w = in->pw_offtake_w;
+}
+
+static void fill_out(mdl_engine_t *e, const double *x, double dt_s, mdl_trans_out_t *out)
+{
+    mdl_trans_state_t *t = &e->trans;
+    const mdl_engine_data_t *d = &e->data;
+    mdl_engine_finish_outputs(e, x, &out->eng);
+    out->dn1_rpm_per_s = dt_s > 0.0 ? (x[X_N1] - t->n1_old_rel) * d->des_n1_rpm / dt_s : 0.0;
+    out->dn2_rpm_per_s = dt_s > 0.0 ? (x[X_N2] - t->n2_old_rel) * d->des_n2_rpm / dt_s : 0.0;
+    out->pw_starter_w = t->pw_starter_w;
+    out->pw_drag_lp_w = t->pw_drag_w[0];
+    out->pw_drag_hp_w = t->pw_drag_w[1];
+    out->flame_on = t->flame_on;
+    out->starter_engaged = t->pw_starter_w > 0.0;
+}
+
+static const mdl_station_t *soak_gas(const mdl_engine_out_t *o, int k)
+{
+    static const int st[MDL_SOAK_N] = {MDL_ST_4, MDL_ST_41, MDL_ST_45};
+    return &o->st[st[k]];
+}
+
+int mdl_engine_trans_init(mdl_engine_t *e, const mdl_engine_in_t *steady_in, double dt_s,
+                          mdl_trans_in_t *tin, mdl_trans_out_t *out, mdl_solve_status_t *st)
+{
+    mdl_trans_state_t *t = &e->trans;
+    memset(out, 0, sizeof *out);
+    if (!(dt_s > 0.0 && dt_s <= 0.1)) {
+        memset(st, 0, sizeof *st);
+        snprintf(st->message, sizeof st->message, "input dt_s = %g outside (0, 0.1]", dt_s);
+        return -2;
+    }
+    t->active = false;
+    int rc = mdl_engine_solve_steady(e, steady_in, false, &out->eng, st);
+    if (rc != 0) {
+        return rc;
+    }
+    mdl_trans_in_defaults(tin);
+    tin->alt_m = steady_in->alt_m;
+    tin->mach = steady_in->mach;
+    tin->disa_k = steady_in->disa_k;
+    tin->wf_kgps = out->eng.wf_kgps;
+    tin->wfr_kgps = out->eng.wfr_kgps;
+    tin->vigv_deg = out->eng.vigv_deg;
+    tin->a8_m2 = out->eng.a8_m2;
+    tin->pw_offtake_w = steady_in->pw_offtake_w;
+
+    double x[NX];
+    mdl_engine_last_x(e, x);
+    mdl_trans_stats_t keep = t->stats;
+    memset(t, 0, sizeof *t);
+    t->stats = keep;
+    t->max_iter = 5;
+    t->tol = 1e-6;
+    t->refresh_ratio = 0.5;
+    t->broyden = true;
+    t->in = *tin;
+    t->dt_s = dt_s;
+    t->n1_old_rel = x[X_N1];
+    t->n2_old_rel = x[X_N2];
+    t->flame_on = out->eng.wf_kgps > 0.0;
+    for (int k = 0; k < MDL_SOAK_N; ++k) {
+        t->t_metal_k[k] = soak_gas(&out->eng, k)->tt_k;
+    }
+    memcpy(t->x, x, sizeof(double) * NX);
+    memcpy(t->x_prev, x, sizeof(double) * NX);
+    t->active = true;
+    mdl_engine_in_t op;
+    op_of(e, tin, &op);
+    mdl_engine_set_boundary(e, &op);
+    /* final initialisation point: Jacobian of the transient system */
+    if (mdl_solver_prepare(e, x) != 0) {
+        snprintf(st->message, sizeof st->message, "transient Jacobian singular at init");
+        t->active = false;
+        return -1;
+    }
+    t->jac_stamp = mdl_solver_jac_stamp(e);
+    t->jac_dt_s = dt_s;
+    fill_out(e, x, 0.0, out);
+    for (int k = 0; k < MDL_SOAK_N; ++k) {
+        out->t_metal_k[k] = t->t_metal_k[k];
+    }
+    return 0;
+}
+
+/* burner ignition and extinction, decided at the start of the step on the
+ * previous step's burner entry flow */
+static void flame_logic(mdl_engine_t *e, const mdl_trans_in_t *in, double wf_kgps)
+{
+    mdl_trans_state_t *t = &e->trans;
+    const mdl_engine_data_t *d = &e->data;
+    double w3 = t->x[XST(T_3, 0)];
+    double far = w3 > 1e-6 ? wf_kgps / w3 : (wf_kgps > 0.0 ? 1.0 : 0.0);
+    double n2_pct = 100.0 * t->x[X_N2] * d->des_n2_rpm / d->n2_ref_rpm;
+    if (in->malf.force_flameout || wf_kgps <= 0.0) {
+        t->flame_on = false;
+        return;
+    }
+    if (t->flame_on) {
+        if (far < d->far_extinction) {
+            t->flame_on = false; /* lean extinction */
+        }
+        return;
+    }
+    if (in->igniters && n2_pct >= d->ign_n2_min_pct && far >= d->far_lightoff_min &&
+        far <= d->far_lightoff_max) {
+        t->flame_on = true;
+    }
+}
+
+int mdl_engine_trans_step(mdl_engine_t *e, const mdl_trans_in_t *in, double dt_s,
+                          mdl_trans_out_t *out, mdl_solve_status_t *st)
+{
+    mdl_trans_state_t *t = &e->trans;
+    mdl_engine_in_t op;
+    op_of(e, in, &op);
+    if (!t->active) {
+        memset(st, 0, sizeof *st);
+        snprintf(st->message, sizeof st->message, "transient mode not initialised");
+        return -2;
+    }
+    if (mdl_engine_check_inputs(e, &op, st) != 0) {
+        return -2;
+    }
+    if (!(dt_s > 0.0 && dt_s <= 0.1) || !(in->starter_cmd >= 0.0 && in->starter_cmd <= 1.0)) {
+        memset(st, 0, sizeof *st);
+        snprintf(st->message, sizeof st->message, "input %s outside its range",
+                 !(dt_s > 0.0 && dt_s <= 0.1) ? "dt_s" : "starter_cmd");
+        return -2;
+    }
+    flame_logic(e, in, op.wf_kgps);
+    t->in = *in;
+    t->dt_s = dt_s;
+    mdl_engine_set_boundary(e, &op);
+
+    double x[NX];
+    memcpy(x, t->x, sizeof x);
+    x[X_WF] = op.wf_kgps;
+    x[X_A8] = op.a8_m2;
+    bool carry = mdl_solver_jac_stamp(e) == t->jac_stamp && fabs(dt_s / t->jac_dt_s - 1.0) < 0.01;
+    int rc =
+        mdl_solver_newton_rt(e, x, t->max_iter, t->tol, carry, t->broyden, t->refresh_ratio, st);
+    bool finite = true;
+    for (int i = 0; i < NX; ++i) {
+        finite = finite && isfinite(x[i]);
+    }
+    if (!finite) {
+        /* never propagate NaN: hold the previous state, rebuild the Jacobian next step */
+        memcpy(x, t->x, sizeof x);
+        x[X_WF] = op.wf_kgps;
+        x[X_A8] = op.a8_m2;
+        t->stats.fallbacks++;
+        t->jac_stamp--; /* force a refresh */
+        rc = -1;
+    } else {
+        t->jac_stamp = mdl_solver_jac_stamp(e);
+    }
+    if (st->jac_refreshes > 0) {
+        t->jac_dt_s = dt_s;
+    }
+    t->stats.steps++;
+    t->stats.iterations += st->iterations;
+    t->stats.refreshes += st->jac_refreshes;
+    t->stats.passes += st->passes;
+    t->stats.last_iterations = st->iterations;
+    t->stats.last_refreshes = st->jac_refreshes;
+    t->stats.last_resid = st->max_resid;
+    if (rc != 0) {
+        t->stats.budget_hits++;
+    }
+    fill_out(e, x, dt_s, out);
+    for (int k = 0; k < MDL_SOAK_N; ++k) {
+        const mdl_station_t *g = soak_gas(&out->eng, k);
+        double tm = mdl_soak_update(e, k, t->t_metal_k[k], g, dt_s);
+        out->q_soak_w[k] = mdl_soak_heat_w(e, k, g);
+        out->dt_metal_k_per_s[k] = (tm - t->t_metal_k[k]) / dt_s;
+        t->t_metal_k[k] = tm;
+        out->t_metal_k[k] = tm;
+    }
+    memcpy(t->x_prev, t->x, sizeof(double) * NX);
+    memcpy(t->x, x, sizeof(double) * NX);
+    t->n1_old_rel = x[X_N1];
+    t->n2_old_rel = x[X_N2];
+    return rc == 0 ? 0 : 1;
+}
