@@ -35,3 +35,16 @@ void mdl_burner_kernel(const mdl_station_t *in, double wf_kgps, double eta, doub
     out->tt_k = mdl_gas_t_from_h(h, out->far, in->tt_k + 30000.0 * wf_kgps / in->w_kgps);
     out->pt_pa = in->pt_pa * (1.0 - dp_rel);
 }
+
+double mdl_burner_eta_oxygen_cap(const mdl_station_t *in, double wf_kgps, double eta)
+{
+    /* no more fuel burns than the oxygen allows: beyond stoichiometric the
+     * excess passes unburnt (rich extinction of the excess) */
+    if (wf_kgps <= 0.0) {
+        return eta;
+    }
+    double fuel = mdl_gas_fuel_of(in->w_kgps, in->far);
+    double avail = MDL_GAS_FAR_STOICH * (in->w_kgps - fuel) - fuel;
+    avail = avail > 0.0 ? avail : 0.0;
+    return eta * wf_kgps > avail ? avail / wf_kgps : eta;
+}

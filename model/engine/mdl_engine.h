@@ -249,7 +249,7 @@ typedef struct {
 } mdl_trans_out_t;
 
 typedef struct {
-    long steps, budget_hits, refreshes, iterations, passes, fallbacks;
+    long steps, budget_hits, refreshes, iterations, passes, fallbacks, retries;
     int last_iterations, last_refreshes;
     double last_resid;
 } mdl_trans_stats_t;
@@ -265,9 +265,11 @@ typedef struct {
     unsigned jac_stamp;                       /* solver Jacobian stamp after our last step */
     double jac_dt_s;                          /* step size the carried Jacobian was built for */
     bool broyden;                             /* Schubert updates between refreshes (default on) */
-    int max_iter;                             /* iteration budget per step (5) */
-    double tol;                               /* scaled residual tolerance */
-    double refresh_ratio;                     /* refresh when |r| contracts less than this */
+    bool predict; /* start from the linear extrapolation of the last two steps */
+    double dt_prev_s;
+    int max_iter;         /* iteration budget per step (5) */
+    double tol;           /* scaled residual tolerance */
+    double refresh_ratio; /* refresh when |r| contracts less than this */
     double pw_starter_w, pw_drag_w[2], q_soak_w[MDL_SOAK_N];
     mdl_trans_stats_t stats;
 } mdl_trans_state_t;

@@ -59,6 +59,8 @@ void mdl_hpc_eval(const mdl_engine_t *e, const mdl_station_t *in, double n2_rel,
 /* ---- burner (mdl_burner.c) ---- */
 double mdl_burner_efficiency(const mdl_engine_t *e, const mdl_station_t *in);
 double mdl_burner_loading(const mdl_station_t *in);
+/* efficiency limited so that burnt fuel stays within the stream's oxygen */
+double mdl_burner_eta_oxygen_cap(const mdl_station_t *in, double wf_kgps, double eta);
 void mdl_burner_kernel(const mdl_station_t *in, double wf_kgps, double eta, double lhv_jpkg,
                        double dp_rel, mdl_station_t *out);
 

@@ -279,6 +279,7 @@ static void blk_burn(mdl_engine_t *e, const double *x, double *r, mdl_engine_out
     if (e->trans.active && !e->trans.flame_on) {
         eta = 0.0; /* unlit: the fuel passes unburnt */
     }
+    eta = mdl_burner_eta_oxygen_cap(&in, wf, eta);
     mdl_burner_kernel(&in, wf, eta, e->data.lhv_jpkg,
                       mdl_duct_loss(e->data.dp_burner, e->size.wc3_des, &in), &out);
     double q = mdl_soak_heat_w(e, MDL_SOAK_BURNER, &out);

@@ -91,6 +91,8 @@ int mdl_engine_trans_init(mdl_engine_t *e, const mdl_engine_in_t *steady_in, dou
     t->tol = 1e-6;
     t->refresh_ratio = 0.5;
     t->broyden = true;
+    t->predict = true;
+    t->dt_prev_s = dt_s;
     t->in = *tin;
     t->dt_s = dt_s;
     t->n1_old_rel = x[X_N1];
@@ -171,18 +173,38 @@ int mdl_engine_trans_step(mdl_engine_t *e, const mdl_trans_in_t *in, double dt_s
     mdl_engine_set_boundary(e, &op);
 
     double x[NX];
-    memcpy(x, t->x, sizeof x);
+    /* predictor: linear extrapolation of the last two steps (same step size) */
+    double pf = t->predict && fabs(dt_s / t->dt_prev_s - 1.0) < 0.01 ? 1.0 : 0.0;
+    for (int i = 0; i < NX; ++i) {
+        x[i] = t->x[i] + pf * (t->x[i] - t->x_prev[i]);
+    }
     x[X_WF] = op.wf_kgps;
     x[X_A8] = op.a8_m2;
     bool carry = mdl_solver_jac_stamp(e) == t->jac_stamp && fabs(dt_s / t->jac_dt_s - 1.0) < 0.01;
     int rc =
         mdl_solver_newton_rt(e, x, t->max_iter, t->tol, carry, t->broyden, t->refresh_ratio, st);
-    bool finite = true;
+    if (rc != 0 && !(st->max_resid < 1e-3) && pf != 0.0 && st->iterations < t->max_iter) {
+        /* the extrapolation overshot: the rest of the budget from the last
+         * state, fresh Jacobian */
+        mdl_solve_status_t st2;
+        memcpy(x, t->x, sizeof x);
+        x[X_WF] = op.wf_kgps;
+        x[X_A8] = op.a8_m2;
+        rc = mdl_solver_newton_rt(e, x, t->max_iter - st->iterations, t->tol, false, t->broyden,
+                                  t->refresh_ratio, &st2);
+        st2.iterations += st->iterations;
+        st2.jac_refreshes += st->jac_refreshes;
+        st2.passes += st->passes;
+        *st = st2;
+        t->stats.retries++;
+    }
+    bool finite = isfinite(st->max_resid) && st->max_resid < 1.0;
     for (int i = 0; i < NX; ++i) {
         finite = finite && isfinite(x[i]);
     }
     if (!finite) {
-        /* never propagate NaN: hold the previous state, rebuild the Jacobian next step */
+        /* never propagate NaN or a wild iterate: hold the previous state,
+         * rebuild the Jacobian next step */
         memcpy(x, t->x, sizeof x);
         x[X_WF] = op.wf_kgps;
         x[X_A8] = op.a8_m2;
@@ -218,5 +240,6 @@ int mdl_engine_trans_step(mdl_engine_t *e, const mdl_trans_in_t *in, double dt_s
     memcpy(t->x, x, sizeof(double) * NX);
     t->n1_old_rel = x[X_N1];
     t->n2_old_rel = x[X_N2];
+    t->dt_prev_s = finite ? dt_s : 0.0; /* no extrapolation across a held step */
     return rc == 0 ? 0 : 1;
 }

@@ -24,7 +24,7 @@ double mdl_reheat_eval(const mdl_engine_t *e, const mdl_station_t *in, double wf
     const mdl_engine_data_t *d = &e->data;
     double wc = in->w_kgps * sqrt(in->tt_k) / in->pt_pa;
     double q = wc / e->size.wc6_des;
-    double eta = wfr_kgps > 0.0 ? d->eta_rh_des : 1.0;
+    double eta = wfr_kgps > 0.0 ? mdl_burner_eta_oxygen_cap(in, wfr_kgps, d->eta_rh_des) : 1.0;
     double tr_des = d->des_t7_k / e->size.st_des[MDL_ST_6].tt_k;
     mdl_reheat_kernel(in, wfr_kgps, eta, d->lhv_jpkg, d->dp_rh_cold * q * q, d->dp_rh_hot * q * q,
                       tr_des, out);

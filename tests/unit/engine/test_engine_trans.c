@@ -1,0 +1,487 @@
+/*
+ * Engine transient mode (issue 5) unit tests (cmocka): held inputs settle on
+ * the steady-state answer, step-size convergence, idle -> max reheat slam,
+ * heat soakage thrust deficit, zero allocations per step, seeded random
+ * input sequences (no NaN, no divergence, budget-hit fraction reported),
+ * bad inputs refused.
+ */
+#include <math.h>
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <cmocka.h>
+
+#include "mdl_engine.h"
+#include "mdl_engine_data.h"
+
+#if defined(__SANITIZE_ADDRESS__)
+#define COUNT_ALLOCS 0
+#define SAN_BUILD    1
+#else
+#define COUNT_ALLOCS 1
+#define SAN_BUILD    0
+extern void *__libc_malloc(size_t);
+extern void *__libc_calloc(size_t, size_t);
+extern void *__libc_realloc(void *, size_t);
+static volatile long g_allocs;
+void *malloc(size_t n);
+void *calloc(size_t a, size_t b);
+void *realloc(void *p, size_t n);
+void *malloc(size_t n)
+{
+    g_allocs++;
+    return __libc_malloc(n);
+}
+void *calloc(size_t a, size_t b)
+{
+    g_allocs++;
+    return __libc_calloc(a, b);
+}
+void *realloc(void *p, size_t n)
+{
+    g_allocs++;
+    return __libc_realloc(p, n);
+}
+#endif
+
+static mdl_engine_data_t g_data;
+static mdl_engine_t g_eng;
+
+static int setup(void **state)
+{
+    (void)state;
+    const char *r = getenv("PSSM_ROOT");
+    char p[600], err[512];
+    snprintf(p, sizeof p, "%s/data/engines/ej200_class.cfg", r ? r : ".");
+    if (mdl_engine_data_load(p, &g_data, err, sizeof err) != 0) {
+        fprintf(stderr, "load: %s\n", err);
+        return -1;
+    }
+    if (mdl_engine_init(&g_eng, &g_data, err, sizeof err) != 0) {
+        fprintf(stderr, "init: %s\n", err);
+        return -1;
+    }
+    return 0;
+}
+
+static int teardown(void **state)
+{
+    (void)state;
+    mdl_engine_free(&g_eng);
+    return 0;
+}
+
+static double rel(double a, double b)
+{
+    return fabs(a - b) / (fabs(b) > 1e-9 ? fabs(b) : 1.0);
+}
+
+static void pla_in(mdl_engine_in_t *in, double alt, double mach, double pla)
+{
+    memset(in, 0, sizeof *in);
+    in->alt_m = alt;
+    in->mach = mach;
+    in->mode = MDL_MODE_PLA;
+    in->pla_deg = pla;
+    in->pw_offtake_w = 80000.0;
+}
+
+/* transient held inputs settle on the steady answer (soakage on) */
+static void test_settle(void **state)
+{
+    (void)state;
+    static const double c[][4] = {/* alt, mach, pla from, pla to */
+                                  {0.0, 0.0, 40.0, 75.0},
+                                  {5000.0, 0.8, 75.0, 50.0},
+                                  {10000.0, 1.2, 60.0, 100.0},
+                                  {0.0, 0.3, 30.0, 110.0}};
+    for (size_t k = 0; k < sizeof c / sizeof c[0]; ++k) {
+        mdl_engine_in_t a, b;
+        pla_in(&a, c[k][0], c[k][1], c[k][2]);
+        pla_in(&b, c[k][0], c[k][1], c[k][3]);
+        mdl_engine_out_t target;
+        mdl_solve_status_t st;
+        assert_int_equal(mdl_engine_solve_steady(&g_eng, &b, false, &target, &st), 0);
+        mdl_trans_in_t ti;
+        mdl_trans_out_t to;
+        assert_int_equal(mdl_engine_trans_init(&g_eng, &a, 1.0 / 70, &ti, &to, &st), 0);
+        /* move the handles to the target's over 2 s (rate-limited actuators) */
+        mdl_trans_in_t t0 = ti;
+        for (int s = 0; s < 70 * 120; ++s) {
+            double f = s / 140.0 > 1.0 ? 1.0 : s / 140.0;
+            ti.wf_kgps = t0.wf_kgps + f * (target.wf_kgps - t0.wf_kgps);
+            ti.wfr_kgps = t0.wfr_kgps + f * (target.wfr_kgps - t0.wfr_kgps);
+            ti.vigv_deg = t0.vigv_deg + f * (target.vigv_deg - t0.vigv_deg);
+            ti.a8_m2 = t0.a8_m2 + f * (target.a8_m2 - t0.a8_m2);
+            assert_true(mdl_engine_trans_step(&g_eng, &ti, 1.0 / 70, &to, &st) >= 0);
+        }
+        print_message("settle %zu: FN %.1f vs %.1f N, N1 %.4f vs %.4f, N2 %.4f vs %.4f %%\n", k,
+                      to.eng.fn_n, target.fn_n, to.eng.n1_pct, target.n1_pct, to.eng.n2_pct,
+                      target.n2_pct);
+        assert_true(rel(to.eng.fn_n, target.fn_n) < 1e-3);
+        assert_true(rel(to.eng.n1_rpm, target.n1_rpm) < 5e-4);
+        assert_true(rel(to.eng.n2_rpm, target.n2_rpm) < 5e-4);
+        assert_true(fabs(to.dn2_rpm_per_s) < 1.0);
+    }
+}
+
+/* open-loop manoeuvre: idle handles, then a fuel/nozzle/VIGV ramp to max dry
+ * over 1.5 s, then reheat over 1 s, as a function of time only */
+typedef struct {
+    mdl_engine_out_t idle, dry, rh;
+} sched3_t;
+
+static void manoeuvre(const sched3_t *s, double t, mdl_trans_in_t *ti)
+{
+    double f = t < 0.5 ? 0.0 : (t - 0.5) / 1.5;
+    f = f > 1.0 ? 1.0 : f;
+    double g = t < 3.0 ? 0.0 : (t - 3.0) / 1.0;
+    g = g > 1.0 ? 1.0 : g;
+    ti->wf_kgps = s->idle.wf_kgps + f * (s->dry.wf_kgps - s->idle.wf_kgps);
+    ti->vigv_deg = s->idle.vigv_deg + f * (s->dry.vigv_deg - s->idle.vigv_deg);
+    ti->a8_m2 =
+        s->idle.a8_m2 + f * (s->dry.a8_m2 - s->idle.a8_m2) + g * (s->rh.a8_m2 - s->dry.a8_m2);
+    ti->wfr_kgps = g * s->rh.wfr_kgps;
+}
+
+static void get_sched(sched3_t *s, double alt, double mach)
+{
+    mdl_engine_in_t in;
+    mdl_solve_status_t st;
+    pla_in(&in, alt, mach, g_data.sched.pla_idle_deg);
+    assert_int_equal(mdl_engine_solve_steady(&g_eng, &in, false, &s->idle, &st), 0);
+    pla_in(&in, alt, mach, g_data.sched.pla_max_dry_deg);
+    assert_int_equal(mdl_engine_solve_steady(&g_eng, &in, false, &s->dry, &st), 0);
+    pla_in(&in, alt, mach, g_data.sched.pla_max_rh_deg);
+    assert_int_equal(mdl_engine_solve_steady(&g_eng, &in, false, &s->rh, &st), 0);
+}
+
+static void test_step_size(void **state)
+{
+    (void)state;
+    sched3_t s;
+    get_sched(&s, 0.0, 0.0);
+    static const int hz[3] = {70, 140, 1000};
+    static const double probe_t[4] = {1.5, 2.5, 3.5, 5.0};
+    double res[3][4][3];
+    for (int h = 0; h < 3; ++h) {
+        mdl_engine_in_t in;
+        mdl_trans_in_t ti;
+        mdl_trans_out_t to;
+        mdl_solve_status_t st;
+        pla_in(&in, 0.0, 0.0, g_data.sched.pla_idle_deg);
+        double dt = 1.0 / hz[h];
+        assert_int_equal(mdl_engine_trans_init(&g_eng, &in, dt, &ti, &to, &st), 0);
+        int p = 0;
+        for (int k = 1; p < 4; ++k) {
+            double t = k * dt;
+            manoeuvre(&s, t, &ti);
+            assert_true(mdl_engine_trans_step(&g_eng, &ti, dt, &to, &st) >= 0);
+            if (t >= probe_t[p] - 1e-9) {
+                res[h][p][0] = to.eng.n1_rpm;
+                res[h][p][1] = to.eng.n2_rpm;
+                res[h][p][2] = to.eng.fn_n;
+                ++p;
+            }
+        }
+    }
+    for (int p = 0; p < 4; ++p) {
+        for (int h = 0; h < 2; ++h) {
+            print_message("t %.1f s %4d Hz: N1 %+.3f %% N2 %+.3f %% FN %+.3f %% vs 1 kHz\n",
+                          probe_t[p], hz[h], 100 * (res[h][p][0] / res[2][p][0] - 1),
+                          100 * (res[h][p][1] / res[2][p][1] - 1),
+                          100 * (res[h][p][2] / res[2][p][2] - 1));
+            for (int q = 0; q < 3; ++q) {
+                assert_true(rel(res[h][p][q], res[2][p][q]) < 0.01);
+            }
+        }
+    }
+}
+
+/* acceleration fuel limit (the DECU's WF/P3 schedule, here in the test):
+ * k times the steady WF/P3 line between idle and max dry, on N2 */
+static double accel_wf(const sched3_t *s, const mdl_engine_out_t *o, double k)
+{
+    double f = (o->n2_pct - s->idle.n2_pct) / (s->dry.n2_pct - s->idle.n2_pct);
+    f = f < 0.0 ? 0.0 : (f > 1.0 ? 1.0 : f);
+    double r0 = s->idle.wf_kgps / s->idle.p3_pa, r1 = s->dry.wf_kgps / s->dry.p3_pa;
+    double lim = k * (r0 + f * (r1 - r0)) * o->p3_pa;
+    return lim < s->dry.wf_kgps ? lim : s->dry.wf_kgps;
+}
+
+static void slam_handles(const sched3_t *s, const mdl_engine_out_t *o, double *t_rh, double t,
+                         mdl_trans_in_t *ti)
+{
+    double f = (o->n2_pct - s->idle.n2_pct) / (s->dry.n2_pct - s->idle.n2_pct);
+    f = f < 0.0 ? 0.0 : (f > 1.0 ? 1.0 : f);
+    ti->wf_kgps = accel_wf(s, o, 1.3);
+    ti->vigv_deg = s->idle.vigv_deg + f * (s->dry.vigv_deg - s->idle.vigv_deg);
+    ti->a8_m2 = s->idle.a8_m2 + f * (s->dry.a8_m2 - s->idle.a8_m2);
+    ti->wfr_kgps = 0.0;
+    if (f > 0.97 && *t_rh < 0.0) {
+        *t_rh = t;
+    }
+    if (*t_rh >= 0.0) {
+        double g = (t - *t_rh) / 0.6;
+        g = g > 1.0 ? 1.0 : g;
+        ti->wfr_kgps = g * s->rh.wfr_kgps;
+        ti->a8_m2 = s->dry.a8_m2 + g * (s->rh.a8_m2 - s->dry.a8_m2);
+    }
+}
+
+static void test_slam_idle_max_reheat(void **state)
+{
+    (void)state;
+    sched3_t s;
+    get_sched(&s, 0.0, 0.0);
+    mdl_engine_in_t in;
+    mdl_trans_in_t ti;
+    mdl_trans_out_t to;
+    mdl_solve_status_t st;
+    pla_in(&in, 0.0, 0.0, g_data.sched.pla_idle_deg);
+    assert_int_equal(mdl_engine_trans_init(&g_eng, &in, 1.0 / 70, &ti, &to, &st), 0);
+    mdl_trans_stats_t s0 = g_eng.trans.stats;
+    double t_rh = -1.0, t95 = -1.0, n2_prev = to.eng.n2_pct;
+    bool mono = true;
+    for (int k = 1; k <= 70 * 8; ++k) {
+        double t = k / 70.0;
+        slam_handles(&s, &to.eng, &t_rh, t, &ti);
+        assert_true(mdl_engine_trans_step(&g_eng, &ti, 1.0 / 70, &to, &st) >= 0);
+        assert_true(isfinite(to.eng.fn_n) && isfinite(to.eng.n2_pct));
+        mono = mono && to.eng.n2_pct >= n2_prev - 0.05;
+        n2_prev = to.eng.n2_pct;
+        assert_true(to.eng.hpc_sm_pct > 5.0);
+        if (t95 < 0.0 && to.eng.fn_n > 0.95 * s.rh.fn_n) {
+            t95 = t;
+        }
+    }
+    long n = g_eng.trans.stats.steps - s0.steps;
+    long hits = g_eng.trans.stats.budget_hits - s0.budget_hits;
+    print_message("slam idle -> max reheat: 95 %% thrust at %.2f s (reheat lit at %.2f s), "
+                  "final FN %.0f vs steady %.0f N; budget hits %ld of %ld steps, "
+                  "%.2f iterations/step\n",
+                  t95, t_rh, to.eng.fn_n, s.rh.fn_n, hits, n,
+                  (double)(g_eng.trans.stats.iterations - s0.iterations) / (double)n);
+    assert_true(mono);
+    assert_true(t95 > 1.0 && t95 < 5.0);             /* class figure: idle -> full reheat 3-4 s */
+    assert_true(rel(to.eng.fn_n, s.rh.fn_n) < 0.03); /* soakage deficit still decaying */
+    assert_true(hits < n / 10);
+}
+
+/* heat soakage: idle -> max dry with soakage on shows a thrust deficit that
+ * decays over seconds; off, the same run follows the steady line at once */
+static void run_dry_slam(bool soak, double *fn_at, int n_at, const double *t_at)
+{
+    sched3_t s;
+    g_eng.data.soak_on = soak;
+    get_sched(&s, 0.0, 0.0);
+    mdl_engine_in_t in;
+    mdl_trans_in_t ti;
+    mdl_trans_out_t to;
+    mdl_solve_status_t st;
+    pla_in(&in, 0.0, 0.0, g_data.sched.pla_idle_deg);
+    assert_int_equal(mdl_engine_trans_init(&g_eng, &in, 1.0 / 70, &ti, &to, &st), 0);
+    int p = 0;
+    for (int k = 1; p < n_at; ++k) {
+        double t = k / 70.0;
+        manoeuvre(&s, t, &ti);
+        ti.wfr_kgps = 0.0;
+        ti.a8_m2 = s.dry.a8_m2 * (t < 2.0 ? 0.0 : 1.0) + (t < 2.0 ? ti.a8_m2 : 0.0);
+        assert_true(mdl_engine_trans_step(&g_eng, &ti, 1.0 / 70, &to, &st) >= 0);
+        if (t >= t_at[p] - 1e-9) {
+            fn_at[p++] = to.eng.fn_n;
+        }
+    }
+    g_eng.data.soak_on = g_data.soak_on;
+}
+
+static void test_soakage(void **state)
+{
+    (void)state;
+    static const double t_at[4] = {4.0, 8.0, 15.0, 40.0};
+    double on[4], off[4];
+    run_dry_slam(true, on, 4, t_at);
+    run_dry_slam(false, off, 4, t_at);
+    for (int p = 0; p < 4; ++p) {
+        print_message("t %4.1f s: FN soakage on %.0f, off %.0f N, deficit %.2f %%\n", t_at[p],
+                      on[p], off[p], 100.0 * (1.0 - on[p] / off[p]));
+    }
+    double d0 = 1.0 - on[0] / off[0], d1 = 1.0 - on[1] / off[1], d3 = 1.0 - on[3] / off[3];
+    assert_true(d0 > 0.005); /* a visible deficit shortly after the slam */
+    assert_true(d1 < d0);    /* decaying */
+    assert_true(fabs(d3) < 1e-3);
+    /* off: already at the steady max-dry answer 2 s after the ramp ends */
+    sched3_t s;
+    get_sched(&s, 0.0, 0.0);
+    assert_true(rel(off[1], s.dry.fn_n) < 1e-3);
+}
+
+static void test_no_alloc_per_step(void **state)
+{
+    (void)state;
+    sched3_t s;
+    get_sched(&s, 0.0, 0.0);
+    mdl_engine_in_t in;
+    mdl_trans_in_t ti;
+    mdl_trans_out_t to;
+    mdl_solve_status_t st;
+    pla_in(&in, 0.0, 0.0, g_data.sched.pla_idle_deg);
+    assert_int_equal(mdl_engine_trans_init(&g_eng, &in, 1.0 / 70, &ti, &to, &st), 0);
+#if COUNT_ALLOCS
+    long a0 = g_allocs;
+#endif
+    for (int k = 1; k <= 70 * 6; ++k) {
+        manoeuvre(&s, k / 70.0, &ti);
+        mdl_engine_trans_step(&g_eng, &ti, 1.0 / 70, &to, &st);
+    }
+#if COUNT_ALLOCS
+    print_message("allocations during 420 transient steps: %ld\n", g_allocs - a0);
+    assert_int_equal(g_allocs - a0, 0);
+#else
+    skip();
+#endif
+}
+
+/* xorshift64* */
+static double urand(uint64_t *s)
+{
+    *s ^= *s >> 12;
+    *s ^= *s << 25;
+    *s ^= *s >> 27;
+    return (double)((*s * 2685821657736338717ULL) >> 11) / 9007199254740992.0;
+}
+
+/* Seeded random sequences: segments of 1-4 s with a random PLA target at a
+ * drifting flight condition; the handles follow the steady answer of the
+ * target through rate limits and the acceleration/deceleration fuel limits
+ * (what the DECU would do); every step is checked. */
+static void test_random_sequences(void **state)
+{
+    (void)state;
+    const long n_steps = SAN_BUILD ? 20000 : 100000;
+    uint64_t seed = 0x5eed5eedULL;
+    mdl_engine_in_t in;
+    mdl_trans_in_t ti;
+    mdl_trans_out_t to;
+    mdl_solve_status_t st;
+    double alt = 3000.0, mach = 0.5;
+    pla_in(&in, alt, mach, 50.0);
+    assert_int_equal(mdl_engine_trans_init(&g_eng, &in, 1.0 / 70, &ti, &to, &st), 0);
+    mdl_trans_stats_t s0 = g_eng.trans.stats;
+    mdl_engine_out_t tgt = to.eng, idle;
+    long k = 0, seg_end = 0, bad = 0;
+    double dalt = 0.0, dmach = 0.0;
+    while (k < n_steps) {
+        if (k >= seg_end) {
+            seg_end = k + 70 + (long)(urand(&seed) * 210.0);
+            /* new target at the condition the segment will end at */
+            double alt1 = alt + (urand(&seed) - 0.5) * 2000.0;
+            double m1 = mach + (urand(&seed) - 0.5) * 0.2;
+            alt1 = alt1 < 0.0 ? 0.0 : (alt1 > 12000.0 ? 12000.0 : alt1);
+            double mmax = alt1 < 4000.0 ? 1.0 : 1.4;
+            m1 = m1 < 0.2 ? 0.2 : (m1 > mmax ? mmax : m1);
+            dalt = (alt1 - alt) / (double)(seg_end - k);
+            dmach = (m1 - mach) / (double)(seg_end - k);
+            double pla = g_data.sched.pla_idle_deg +
+                         urand(&seed) * (g_data.sched.pla_max_rh_deg - g_data.sched.pla_idle_deg);
+            pla_in(&in, alt1, m1, pla);
+            if (mdl_engine_solve_steady(&g_eng, &in, false, &tgt, &st) != 0) {
+                continue;
+            }
+            pla_in(&in, alt1, m1, g_data.sched.pla_idle_deg);
+            if (mdl_engine_solve_steady(&g_eng, &in, false, &idle, &st) != 0) {
+                continue;
+            }
+        }
+        alt += dalt;
+        mach += dmach;
+        ti.alt_m = alt;
+        ti.mach = mach;
+        /* actuators: rate limits; fuel within accel/decel limits on P3 */
+        double dt = 1.0 / 70;
+        double wf_hi = 1.5 * tgt.wf_kgps / tgt.p3_pa * to.eng.p3_pa;
+        double wf_lo = 0.6 * idle.wf_kgps / idle.p3_pa * to.eng.p3_pa;
+        double wf = tgt.wf_kgps;
+        wf = wf > wf_hi && tgt.wf_kgps > ti.wf_kgps ? wf_hi : wf;
+        wf = wf < wf_lo ? wf_lo : wf;
+        double dwf = wf - ti.wf_kgps, mx = 1.5 * dt;
+        ti.wf_kgps += dwf > mx ? mx : (dwf < -mx ? -mx : dwf);
+        double dv = tgt.vigv_deg - ti.vigv_deg;
+        ti.vigv_deg += dv > 40 * dt ? 40 * dt : (dv < -40 * dt ? -40 * dt : dv);
+        double da = tgt.a8_m2 - ti.a8_m2, amx = 0.5 * dt;
+        ti.a8_m2 += da > amx ? amx : (da < -amx ? -amx : da);
+        /* reheat only when the dry engine is up and the nozzle is open */
+        double wfr = to.eng.n1c_pct > 92.0 && ti.a8_m2 > 0.9 * tgt.a8_m2
+                         ? tgt.wfr_kgps / tgt.st[MDL_ST_6].w_kgps * to.eng.st[MDL_ST_6].w_kgps
+                         : 0.0;
+        double dr = wfr - ti.wfr_kgps, rmx = 3.0 * dt;
+        ti.wfr_kgps += dr > rmx ? rmx : (dr < -rmx ? -rmx : dr);
+        int rc = mdl_engine_trans_step(&g_eng, &ti, dt, &to, &st);
+        bool ok = rc >= 0 && isfinite(to.eng.fn_n) && isfinite(to.eng.n1_pct) &&
+                  isfinite(to.eng.n2_pct) && isfinite(to.eng.tbt_k) && to.eng.n2_pct > 20.0 &&
+                  to.eng.n2_pct < 115.0 && to.eng.n1_pct > 5.0 && to.eng.n1_pct < 120.0;
+        if (!ok && bad < 5) {
+            print_message("step %ld: rc %d N1 %.2f N2 %.2f FN %.0f alt %.0f M %.2f (%s)\n", k, rc,
+                          to.eng.n1_pct, to.eng.n2_pct, to.eng.fn_n, alt, mach, st.message);
+        }
+        bad += ok ? 0 : 1;
+        ++k;
+    }
+    const mdl_trans_stats_t *s = &g_eng.trans.stats;
+    long n = s->steps - s0.steps;
+    print_message("random sequences: %ld steps, %ld bad, budget hit in %ld (%.3f %%), "
+                  "%.2f iterations, %.4f refreshes, %.2f passes per step, %ld fallbacks\n",
+                  n, bad, s->budget_hits - s0.budget_hits,
+                  100.0 * (double)(s->budget_hits - s0.budget_hits) / (double)n,
+                  (double)(s->iterations - s0.iterations) / (double)n,
+                  (double)(s->refreshes - s0.refreshes) / (double)n,
+                  (double)(s->passes - s0.passes) / (double)n, s->fallbacks - s0.fallbacks);
+    assert_int_equal(bad, 0);
+    assert_true(n >= n_steps);
+}
+
+static void test_bad_inputs(void **state)
+{
+    (void)state;
+    mdl_engine_in_t in;
+    mdl_trans_in_t ti;
+    mdl_trans_out_t to;
+    mdl_solve_status_t st;
+    pla_in(&in, 0.0, 0.0, 50.0);
+    assert_int_equal(mdl_engine_trans_init(&g_eng, &in, 0.0, &ti, &to, &st), -2);
+    assert_non_null(strstr(st.message, "dt_s"));
+    assert_int_equal(mdl_engine_trans_init(&g_eng, &in, 1.0 / 70, &ti, &to, &st), 0);
+    double n2 = g_eng.trans.x[5];
+    mdl_trans_in_t b = ti;
+    b.starter_cmd = 2.0;
+    assert_int_equal(mdl_engine_trans_step(&g_eng, &b, 1.0 / 70, &to, &st), -2);
+    assert_non_null(strstr(st.message, "starter_cmd"));
+    b = ti;
+    b.mach = 7.0;
+    assert_int_equal(mdl_engine_trans_step(&g_eng, &b, 1.0 / 70, &to, &st), -2);
+    assert_non_null(strstr(st.message, "mach"));
+    b = ti;
+    b.wf_kgps = NAN;
+    assert_int_equal(mdl_engine_trans_step(&g_eng, &b, 1.0 / 70, &to, &st), -2);
+    assert_true(g_eng.trans.x[5] == n2); /* state untouched */
+    assert_int_equal(mdl_engine_trans_step(&g_eng, &ti, 1.0 / 70, &to, &st), 0);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_settle),
+        cmocka_unit_test(test_step_size),
+        cmocka_unit_test(test_slam_idle_max_reheat),
+        cmocka_unit_test(test_soakage),
+        cmocka_unit_test(test_no_alloc_per_step),
+        cmocka_unit_test(test_random_sequences),
+        cmocka_unit_test(test_bad_inputs),
+    };
+    return cmocka_run_group_tests(tests, setup, teardown);
+}
