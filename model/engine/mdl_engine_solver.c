@@ -83,6 +83,8 @@ struct mdl_solver {
     int perm[NX], iperm[NX]; /* residual row -> matrix row (and back) */
     int refactor_count, factor_count;
     unsigned jac_stamp; /* incremented by every finite-difference Jacobian */
+    bool dirty;         /* Broyden updates not yet factorised */
+    long lazy_refactors;
     double xbest[NX], rbest[NX];
     char rname[NX][24];
 };
@@ -951,7 +953,7 @@ unsigned mdl_solver_jac_stamp(const mdl_engine_t *e)
  * previous call instead of refreshing it; broyden / refresh_ratio as in
  * mdl_solver_opts_t.  x returns the iterate of smallest residual. */
 static int newton_core(mdl_engine_t *e, double *x, int max_iter, double tol, bool carry,
-                       bool broyden, double refresh_ratio, mdl_solve_status_t *st)
+                       bool broyden, bool lazy, double refresh_ratio, mdl_solve_status_t *st)
 {
     struct mdl_solver *s = e->solver;
     int passes_x100 = 0;
@@ -970,6 +972,7 @@ static int newton_core(mdl_engine_t *e, double *x, int max_iter, double tol, boo
     double fbest = f;
     memcpy(s->xbest, x, sizeof(double) * NX);
     bool refresh = !(carry && s->num);
+    bool refactor = false, tried = false;
     int it;
     for (it = 0; it < max_iter; ++it) {
         int worst;
@@ -986,12 +989,26 @@ static int newton_core(mdl_engine_t *e, double *x, int max_iter, double tol, boo
         if (refresh) {
             jacobian(e, x, s->r, &passes_x100);
             st->jac_refreshes++;
+            s->dirty = false;
             if (factor(e) != 0) {
                 snprintf(st->message, sizeof st->message, "singular Jacobian (KLU status %d)",
                          s->common.status);
                 break;
             }
+        } else if (refactor) {
+            s->dirty = false;
+            s->lazy_refactors++;
+            if (factor(e) != 0) {
+                jacobian(e, x, s->r, &passes_x100);
+                st->jac_refreshes++;
+                if (factor(e) != 0) {
+                    snprintf(st->message, sizeof st->message, "singular Jacobian (KLU status %d)",
+                             s->common.status);
+                    break;
+                }
+            }
         }
+        refactor = false;
         for (int i = 0; i < NX; ++i) {
             s->dx[s->perm[i]] = -s->r[i];
         }
@@ -1047,6 +1064,19 @@ static int newton_core(mdl_engine_t *e, double *x, int max_iter, double tol, boo
         }
         /* refresh by finite differences when the step contracted poorly;
          * otherwise keep the (Broyden-updated) Jacobian */
+        if (lazy) {
+            /* real-time scheme: chord steps on the factorisation in hand while
+             * the Broyden-updated matrix waits; on poor contraction refactor
+             * the updated matrix first, refresh by differences only if that
+             * was already tried in this step */
+            if (broyden && !poor) {
+                s->dirty = true;
+            }
+            refresh = poor && !(s->dirty && !tried);
+            refactor = poor && !refresh;
+            tried = tried || refactor;
+            continue;
+        }
         refresh = poor;
         if (!refresh && broyden && factor(e) != 0) {
             refresh = true;
@@ -1071,7 +1101,7 @@ static int newton_core(mdl_engine_t *e, double *x, int max_iter, double tol, boo
 
 int mdl_solver_newton(mdl_engine_t *e, double *x, int max_iter, double tol, mdl_solve_status_t *st)
 {
-    return newton_core(e, x, max_iter, tol, false, e->solver_opts.broyden,
+    return newton_core(e, x, max_iter, tol, false, e->solver_opts.broyden, false,
                        e->solver_opts.refresh_ratio, st);
 }
 
@@ -1087,7 +1117,7 @@ int mdl_solver_prepare(mdl_engine_t *e, double *x)
 int mdl_solver_newton_rt(mdl_engine_t *e, double *x, int max_iter, double tol, bool carry,
                          bool broyden, double refresh_ratio, mdl_solve_status_t *st)
 {
-    return newton_core(e, x, max_iter, tol, carry, broyden, refresh_ratio, st);
+    return newton_core(e, x, max_iter, tol, carry, broyden, e->trans.lazy, refresh_ratio, st);
 }
 
 void mdl_engine_klu_counts(const mdl_engine_t *e, int *factors, int *refactors)

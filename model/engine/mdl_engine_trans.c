@@ -88,7 +88,7 @@ int mdl_engine_trans_init(mdl_engine_t *e, const mdl_engine_in_t *steady_in, dou
     memset(t, 0, sizeof *t);
     t->stats = keep;
     t->max_iter = 5;
-    t->tol = 1e-6;
+    t->tol = 1e-5;
     t->refresh_ratio = 0.5;
     t->broyden = true;
     t->predict = true;

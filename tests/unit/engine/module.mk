@@ -6,3 +6,6 @@ $(call objs,tests/unit/engine/bench_engine.c): EXTRA_CFLAGS := $(MODEL_ENGINE_CF
 BENCHES += tests/unit/engine/bench_engine.sh
 $(eval $(call unit_test,test_engine_trans,tests/unit/engine/test_engine_trans.c,model_engine,$(MODEL_ENGINE_LDLIBS)))
 $(call objs,tests/unit/engine/test_engine_trans.c): EXTRA_CFLAGS := $(MODEL_ENGINE_CFLAGS)
+$(eval $(call program,bench_engine_trans,tests/unit/engine/bench_engine_trans.c,model_engine,$(MODEL_ENGINE_LDLIBS)))
+$(call objs,tests/unit/engine/bench_engine_trans.c): EXTRA_CFLAGS := $(MODEL_ENGINE_CFLAGS)
+BENCHES += tests/unit/engine/bench_engine_trans.sh

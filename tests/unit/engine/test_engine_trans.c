@@ -421,7 +421,14 @@ static void test_random_sequences(void **state)
                          : 0.0;
         double dr = wfr - ti.wfr_kgps, rmx = 3.0 * dt;
         ti.wfr_kgps += dr > rmx ? rmx : (dr < -rmx ? -rmx : dr);
+        long fb0 = g_eng.trans.stats.fallbacks;
         int rc = mdl_engine_trans_step(&g_eng, &ti, dt, &to, &st);
+        if (g_eng.trans.stats.fallbacks > fb0 && g_eng.trans.stats.fallbacks - s0.fallbacks <= 3) {
+            print_message("held step %ld: N1 %.1f N2 %.1f alt %.0f M %.2f WF %.3f WFR %.3f A8 %.3f "
+                          "(%s)\n",
+                          k, to.eng.n1_pct, to.eng.n2_pct, alt, mach, ti.wf_kgps, ti.wfr_kgps,
+                          ti.a8_m2, st.message);
+        }
         bool ok = rc >= 0 && isfinite(to.eng.fn_n) && isfinite(to.eng.n1_pct) &&
                   isfinite(to.eng.n2_pct) && isfinite(to.eng.tbt_k) && to.eng.n2_pct > 20.0 &&
                   to.eng.n2_pct < 115.0 && to.eng.n1_pct > 5.0 && to.eng.n1_pct < 120.0;
