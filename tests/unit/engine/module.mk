@@ -9,3 +9,4 @@ $(call objs,tests/unit/engine/test_engine_trans.c): EXTRA_CFLAGS := $(MODEL_ENGI
 $(eval $(call program,bench_engine_trans,tests/unit/engine/bench_engine_trans.c,model_engine,$(MODEL_ENGINE_LDLIBS)))
 $(call objs,tests/unit/engine/bench_engine_trans.c): EXTRA_CFLAGS := $(MODEL_ENGINE_CFLAGS)
 BENCHES += tests/unit/engine/bench_engine_trans.sh
+SCRIPT_TESTS += tests/unit/engine/test_transient_plot.sh

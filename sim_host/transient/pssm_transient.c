@@ -1,0 +1,238 @@
+/*
+ * pssm_transient: open-loop transient scenarios on the engine model alone.
+ *
+ *   pssm_transient [-e ENGINE.cfg] [--hz HZ] [--mach M] fig6 -o OUTDIR
+ *
+ * fig6: the paper's Figure 6 sequence as far as the model covers it: idle,
+ * slam to max reheat, hold, chop to idle, shut-down (HP shut-off closed) and
+ * run-down.  The actuator demands come from a minimal stand-in for the DECU
+ * (documented in docs/engine.md): fuel under a WF/P3 acceleration and
+ * deceleration limit interpolated on N2 between the steady idle and max-dry
+ * points, VIGV and A8 following N2 between those points, reheat lit at 97 %
+ * of the dry N2 span with A8 opening with the reheat fuel.  Writes
+ * OUTDIR/fig6.csv, OUTDIR/fig6.gp, OUTDIR/fig6.png (gnuplot) and prints a
+ * summary.  Exit 0 ok, 1 model error, 2 usage.
+ */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+
+#include "mdl_engine.h"
+#include "mdl_engine_data.h"
+
+static mdl_engine_data_t g_d;
+static mdl_engine_t g_e;
+
+static void usage(void)
+{
+    fprintf(stderr, "usage: pssm_transient [-e ENGINE.cfg] [--hz HZ] [--mach M] fig6 -o OUTDIR\n");
+}
+
+static void pla_in(mdl_engine_in_t *in, double alt, double mach, double pla)
+{
+    memset(in, 0, sizeof *in);
+    in->alt_m = alt;
+    in->mach = mach;
+    in->mode = MDL_MODE_PLA;
+    in->pla_deg = pla;
+    in->pw_offtake_w = g_d.pw_offtake_des_w;
+}
+
+typedef struct {
+    mdl_engine_out_t idle, dry, rh;
+} pts_t;
+
+/* stand-in DECU: up = towards max reheat, else towards idle */
+static void demand(const pts_t *p, const mdl_engine_out_t *o, bool up, double dt, double *t_rh,
+                   mdl_trans_in_t *ti)
+{
+    double f = (o->n2_pct - p->idle.n2_pct) / (p->dry.n2_pct - p->idle.n2_pct);
+    f = f < 0.0 ? 0.0 : (f > 1.0 ? 1.0 : f);
+    double r0 = p->idle.wf_kgps / p->idle.p3_pa, r1 = p->dry.wf_kgps / p->dry.p3_pa;
+    double ratio = r0 + f * (r1 - r0);
+    if (up) {
+        double lim = 1.3 * ratio * o->p3_pa;
+        ti->wf_kgps = lim < p->dry.wf_kgps ? lim : p->dry.wf_kgps;
+    } else {
+        double lim = 0.6 * ratio * o->p3_pa;
+        ti->wf_kgps = lim > p->idle.wf_kgps ? lim : p->idle.wf_kgps;
+    }
+    ti->vigv_deg = p->idle.vigv_deg + f * (p->dry.vigv_deg - p->idle.vigv_deg);
+    ti->a8_m2 = p->idle.a8_m2 + f * (p->dry.a8_m2 - p->idle.a8_m2);
+    ti->wfr_kgps = 0.0;
+    if (!up) {
+        *t_rh = -1.0;
+        return;
+    }
+    if (f > 0.97 && *t_rh < 0.0) {
+        *t_rh = 0.0;
+    }
+    if (*t_rh >= 0.0) {
+        double g = *t_rh / 0.6;
+        g = g > 1.0 ? 1.0 : g;
+        ti->wfr_kgps = g * p->rh.wfr_kgps;
+        ti->a8_m2 = p->dry.a8_m2 + g * (p->rh.a8_m2 - p->dry.a8_m2);
+        *t_rh += dt;
+    }
+}
+
+static int fig6(const char *dir, double hz, double mach)
+{
+    const double alt = 0.0, dt = 1.0 / hz;
+    const double t_slam = 5.0, t_chop = 20.0, t_cut = 32.0, t_end = 60.0;
+    pts_t p;
+    mdl_engine_in_t in;
+    mdl_solve_status_t st;
+    pla_in(&in, alt, mach, g_d.sched.pla_max_dry_deg);
+    if (mdl_engine_solve_steady(&g_e, &in, false, &p.dry, &st) != 0) {
+        fprintf(stderr, "pssm_transient: max dry: %s\n", st.message);
+        return 1;
+    }
+    pla_in(&in, alt, mach, g_d.sched.pla_max_rh_deg);
+    if (mdl_engine_solve_steady(&g_e, &in, false, &p.rh, &st) != 0) {
+        fprintf(stderr, "pssm_transient: max reheat: %s\n", st.message);
+        return 1;
+    }
+    pla_in(&in, alt, mach, g_d.sched.pla_idle_deg);
+    if (mdl_engine_solve_steady(&g_e, &in, false, &p.idle, &st) != 0) {
+        fprintf(stderr, "pssm_transient: idle: %s\n", st.message);
+        return 1;
+    }
+    mdl_trans_in_t ti;
+    mdl_trans_out_t to;
+    if (mdl_engine_trans_init(&g_e, &in, dt, &ti, &to, &st) != 0) {
+        fprintf(stderr, "pssm_transient: init: %s\n", st.message);
+        return 1;
+    }
+    char path[1200];
+    mkdir(dir, 0775);
+    snprintf(path, sizeof path, "%s/fig6.csv", dir);
+    FILE *csv = fopen(path, "w");
+    if (!csv) {
+        fprintf(stderr, "pssm_transient: %s: cannot write\n", path);
+        return 1;
+    }
+    fprintf(csv, "t_s,n1_pct,n2_pct,fn_kn,wf_kgps,wfr_kgps,a8_m2,tbt_k,hpc_sm_pct,flame,iter,"
+                 "converged\n");
+    double t_rh = -1.0, t95 = -1.0, t_left = -1.0;
+    long n = 0, hits = 0;
+    int bad_run = 0;
+    for (long k = 1; k * dt <= t_end + 1e-9; ++k) {
+        double t = k * dt;
+        bool up = t >= t_slam && t < t_chop;
+        demand(&p, &to.eng, up, dt, &t_rh, &ti);
+        ti.hp_shutoff_open = t < t_cut;
+        int rc = mdl_engine_trans_step(&g_e, &ti, dt, &to, &st);
+        if (rc < 0) {
+            fprintf(stderr, "pssm_transient: t = %.3f s: %s\n", t, st.message);
+            fclose(csv);
+            return 1;
+        }
+        ++n;
+        hits += rc != 0;
+        /* the model leaves its validated range when steps stop converging
+         * for 0.5 s in a row (sub-idle run-down: maps below their lowest
+         * speed line, see docs/engine.md); the run ends there */
+        bad_run = rc != 0 && st.max_resid > 1e-3 ? bad_run + 1 : 0;
+        if (bad_run > hz / 2) {
+            t_left = t;
+            break;
+        }
+        if (t95 < 0.0 && t > t_slam && to.eng.fn_n > 0.95 * p.rh.fn_n) {
+            t95 = t - t_slam;
+        }
+        fprintf(csv, "%.4f,%.3f,%.3f,%.4f,%.4f,%.4f,%.4f,%.1f,%.2f,%d,%d,%d\n", t, to.eng.n1_pct,
+                to.eng.n2_pct, to.eng.fn_n / 1e3, ti.hp_shutoff_open ? ti.wf_kgps : 0.0,
+                ti.wfr_kgps, ti.a8_m2, to.eng.tbt_k, to.eng.hpc_sm_pct, to.flame_on ? 1 : 0,
+                st.iterations, rc == 0 ? 1 : 0);
+    }
+    fclose(csv);
+    printf("fig6: Mach %.2f SLS, %g Hz: idle N2 %.1f %%, FN %.2f kN; slam at %.0f s: 95 %% of "
+           "max reheat (%.1f kN) after %.2f s; chop at %.0f s; fuel shut-off at %.0f s\n",
+           mach, hz, p.idle.n2_pct, p.idle.fn_n / 1e3, t_slam, p.rh.fn_n / 1e3, t95, t_chop, t_cut);
+    printf("fig6: %ld steps, %ld over the iteration budget (%.2f %%)\n", n, hits,
+           100.0 * (double)hits / (double)n);
+    if (t_left > 0.0) {
+        printf("fig6: run-down left the model's converged range at t = %.2f s (N2 %.1f %%): "
+               "sub-idle maps not implemented, run ends\n",
+               t_left, to.eng.n2_pct);
+    }
+    snprintf(path, sizeof path, "%s/fig6.gp", dir);
+    FILE *gp = fopen(path, "w");
+    if (!gp) {
+        fprintf(stderr, "pssm_transient: %s: cannot write\n", path);
+        return 1;
+    }
+    fprintf(gp,
+            "set terminal pngcairo size 1000,600 noenhanced\n"
+            "set output '%s/fig6.png'\n"
+            "set datafile separator ','\n"
+            "set title 'PSSM %s transient, Mach %.2f SLS ISA, %g Hz, open loop "
+            "(idle, slam to max reheat, chop, fuel shut-off, run-down)'\n"
+            "set xlabel 'time (s)'\nset ylabel 'N2 (%%)'\nset y2label 'net thrust (kN)'\n"
+            "set ytics nomirror\nset y2tics\nset grid\nset key bottom center\n"
+            "set yrange [0:110]\nset y2range [0:100]\n"
+            "plot '%s/fig6.csv' every ::1 using 1:3 with lines lw 2 title 'N2 (%%)', "
+            "'' every ::1 using 1:4 axes x1y2 with lines lw 2 title 'FN (kN)', "
+            "'' every ::1 using 1:2 with lines lw 1 dt 2 title 'N1 (%%)'\n",
+            dir, g_d.name, mach, hz, dir);
+    fclose(gp);
+    char cmd[1400];
+    snprintf(cmd, sizeof cmd, "gnuplot '%s/fig6.gp'", dir);
+    int rc = system(cmd);
+    if (rc != 0) {
+        fprintf(stderr, "pssm_transient: gnuplot failed (%d)\n", rc);
+        return 1;
+    }
+    return 0;
+}
+
+int main(int argc, char **argv)
+{
+    const char *eng = "data/engines/ej200_class.cfg", *out = NULL, *cmd = NULL;
+    double hz = 70.0, mach = 0.08;
+    for (int i = 1; i < argc; ++i) {
+        if (strcmp(argv[i], "-e") == 0 && i + 1 < argc) {
+            eng = argv[++i];
+        } else if (strcmp(argv[i], "-o") == 0 && i + 1 < argc) {
+            out = argv[++i];
+        } else if (strcmp(argv[i], "--hz") == 0 && i + 1 < argc) {
+            char *end;
+            hz = strtod(argv[++i], &end);
+            if (*end || !(hz >= 10.0 && hz <= 10000.0)) {
+                fprintf(stderr, "pssm_transient: --hz %s: need 10..10000\n", argv[i]);
+                return 2;
+            }
+        } else if (strcmp(argv[i], "--mach") == 0 && i + 1 < argc) {
+            char *end;
+            mach = strtod(argv[++i], &end);
+            if (*end || !(mach >= 0.0 && mach <= 0.9)) {
+                fprintf(stderr, "pssm_transient: --mach %s: need 0..0.9\n", argv[i]);
+                return 2;
+            }
+        } else if (!cmd && argv[i][0] != '-') {
+            cmd = argv[i];
+        } else {
+            usage();
+            return 2;
+        }
+    }
+    if (!cmd || strcmp(cmd, "fig6") != 0 || !out) {
+        usage();
+        return 2;
+    }
+    char err[512];
+    if (mdl_engine_data_load(eng, &g_d, err, sizeof err) != 0) {
+        fprintf(stderr, "pssm_transient: %s\n", err);
+        return 1;
+    }
+    if (mdl_engine_init(&g_e, &g_d, err, sizeof err) != 0) {
+        fprintf(stderr, "pssm_transient: %s\n", err);
+        return 1;
+    }
+    int rc = fig6(out, hz, mach);
+    mdl_engine_free(&g_e);
+    return rc;
+}
