@@ -14,7 +14,9 @@ double mdl_compressor_kernel(const mdl_station_t *in, double pr, double eff, int
     double h_in = mdl_gas_h(in->tt_k, far);
     double t_is = mdl_gas_t_isentropic(in->tt_k, pr, far);
     double h_is = mdl_gas_h(t_is, far);
-    double h_out = h_in + (h_is - h_in) / eff;
+    /* pr < 1 (a compressor deep in choke while windmilling): the blading
+     * expands the flow like a turbine and the efficiency multiplies */
+    double h_out = pr >= 1.0 ? h_in + (h_is - h_in) / eff : h_in + (h_is - h_in) * eff;
     double t_out = mdl_gas_t_from_h(h_out, far, t_is);
     double w_b[MDL_BLEED_NDEST] = {0}, wh_b[MDL_BLEED_NDEST] = {0}, wp_b[MDL_BLEED_NDEST] = {0};
     double w_off = 0.0, pw = in->w_kgps * (h_out - h_in);

@@ -35,6 +35,9 @@ double mdl_compressor_kernel(const mdl_station_t *in, double pr, double eff, int
                              const mdl_bleed_def_t *bl, mdl_station_t *out,
                              mdl_station_t bleed_out[MDL_BLEED_NDEST]);
 
+/* lowest compressor pressure ratio: below 1 the blading turbines (windmill) */
+#define MDL_COMP_PR_MIN 0.5
+
 /* ---- fan (mdl_fan.c) ---- */
 typedef struct {
     double wmap_kgps, nc_map, wc_kgps, pr_byp, pr_core, eff_byp, eff_core, sm_pct, pw_w;

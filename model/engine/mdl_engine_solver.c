@@ -735,16 +735,16 @@ static void set_bounds(mdl_engine_t *e, struct mdl_solver *s)
             break;
         }
     }
-    s->lo[X_N1] = s->lo[X_N2] = 0.05;
+    s->lo[X_N1] = s->lo[X_N2] = 0.005;
     s->hi[X_N1] = s->hi[X_N2] = 1.5;
     s->maxstep[X_N1] = s->maxstep[X_N2] = 0.08;
     s->lo[X_BPR] = 0.01;
     s->hi[X_BPR] = 20.0;
     s->maxstep[X_BPR] = 0.2;
     s->lo[X_RF] = mdl_map_beta_min(&d->map_fan) - 0.6;
-    s->hi[X_RF] = mdl_map_beta_max(&d->map_fan) + 0.6;
+    s->hi[X_RF] = mdl_map_beta_max(&d->map_fan) + 2.0; /* choke side: windmilling */
     s->lo[X_RH] = mdl_map_beta_min(&d->map_hpc) - 0.6;
-    s->hi[X_RH] = mdl_map_beta_max(&d->map_hpc) + 0.6;
+    s->hi[X_RH] = mdl_map_beta_max(&d->map_hpc) + 2.0;
     s->maxstep[X_RF] = s->maxstep[X_RH] = 0.3;
     s->lo[X_BH] = 1.0 + 0.005 / e->size.sc_hpt.s_pr;
     s->hi[X_BH] = mdl_map_beta_max(&d->map_hpt) * 1.5;

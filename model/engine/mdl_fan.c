@@ -36,11 +36,11 @@ void mdl_fan_eval(const mdl_engine_t *e, const mdl_station_t *in, double n1_rel,
     }
     r->pr_core = 1.0 + e->size.fan_core_kpr * (r->pr_byp - 1.0);
     r->eff_core = e->size.fan_core_keff * r->eff_byp;
-    if (r->pr_byp < 1.0001) {
-        r->pr_byp = 1.0001;
+    if (r->pr_byp < MDL_COMP_PR_MIN) {
+        r->pr_byp = MDL_COMP_PR_MIN;
     }
-    if (r->pr_core < 1.0001) {
-        r->pr_core = 1.0001;
+    if (r->pr_core < MDL_COMP_PR_MIN) {
+        r->pr_core = MDL_COMP_PR_MIN;
     }
     r->sm_pct = 100.0 * ((pr_surge / r->pr_byp) * (wc / wcs) - 1.0);
     mdl_station_t c = *in, b = *in;

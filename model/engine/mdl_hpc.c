@@ -20,8 +20,8 @@ void mdl_hpc_eval(const mdl_engine_t *e, const mdl_station_t *in, double n2_rel,
     }
     r->wmap_kgps = r->wc_kgps * (in->pt_pa / 101325.0) / sqrt(in->tt_k / 288.15);
     r->pr = 1.0 + sc->s_pr * (pr - 1.0);
-    if (r->pr < 1.0001) {
-        r->pr = 1.0001;
+    if (r->pr < MDL_COMP_PR_MIN) {
+        r->pr = MDL_COMP_PR_MIN;
     }
     double pr_surge = 1.0 + sc->s_pr * (prs - 1.0);
     r->eff = sc->s_eff * eff;

@@ -12,8 +12,37 @@ static int seg(const double *x, int n, double v)
     return i;
 }
 
+static void lookup_grid(const mdl_map_t *m, double speed, double beta, double *wc, double *pr,
+                        double *eff);
+
+/* Below the lowest tabulated speed line a compressor map continues by the
+ * similarity (fan) laws from that line, on the same R-line: corrected flow
+ * ~ N, pressure rise (PR - 1) ~ N^2 (work ~ U^2), efficiency falling to half
+ * its edge value at zero speed (incidence losses).  This reaches zero speed
+ * with zero flow and zero pressure rise (docs/engine.md, sub-idle). */
 void mdl_map_lookup(const mdl_map_t *m, double speed, double beta, double *wc, double *pr,
                     double *eff)
+{
+    if (m->is_turbine || speed >= m->speed[0]) {
+        lookup_grid(m, speed, beta, wc, pr, eff);
+        return;
+    }
+    double k = speed > 0.0 ? speed / m->speed[0] : 0.0;
+    double w0, p0, e0;
+    lookup_grid(m, m->speed[0], beta, &w0, &p0, &e0);
+    if (wc) {
+        *wc = k * w0;
+    }
+    if (pr) {
+        *pr = 1.0 + k * k * (p0 - 1.0);
+    }
+    if (eff) {
+        *eff = e0 * (1.0 - 0.5 * (1.0 - k) * (1.0 - k));
+    }
+}
+
+static void lookup_grid(const mdl_map_t *m, double speed, double beta, double *wc, double *pr,
+                        double *eff)
 {
     int i = seg(m->speed, m->n_speed, speed);
     int j = seg(m->beta, m->n_beta, beta);

@@ -52,16 +52,33 @@ void mdl_turbine_eval(const mdl_engine_t *e, bool hp, const mdl_station_t *in,
     double np = n_rel / sqrt(r->rotor_in.tt_k / t_des);
     double spd = np * sc->s_speed;
     double wp, eff;
-    mdl_map_lookup(m, spd, beta, &wp, NULL, &eff);
-    r->np_map = spd;
-    r->wmap_kgps = sc->s_wc * wp * (r->rotor_in.pt_pa / 101325.0) / sqrt(r->rotor_in.tt_k / 288.15);
     r->pr = 1.0 + sc->s_pr * (beta - 1.0);
     if (r->pr < 1.0001) {
         r->pr = 1.0001;
     }
+    double b0 = m->beta[0];
+    if (beta < b0) {
+        /* below the lowest tabulated pressure ratio: Stodola's ellipse law
+         * W ~ sqrt(1 - PR^-2) from the map edge, efficiency held at the edge,
+         * so the flow goes to zero with the pressure drop */
+        double pr0 = 1.0 + sc->s_pr * (b0 - 1.0);
+        mdl_map_lookup(m, spd, b0, &wp, NULL, &eff);
+        wp *= sqrt((1.0 - 1.0 / (r->pr * r->pr)) / (1.0 - 1.0 / (pr0 * pr0)));
+    } else {
+        mdl_map_lookup(m, spd, beta, &wp, NULL, &eff);
+    }
+    if (spd < m->speed[0]) {
+        /* low blade-speed ratio: efficiency ~ 2k - k^2 of the lowest line's */
+        double k = spd > 0.0 ? spd / m->speed[0] : 0.0;
+        double wl, el;
+        mdl_map_lookup(m, m->speed[0], beta < b0 ? b0 : beta, &wl, NULL, &el);
+        eff = el * (2.0 * k - k * k);
+    }
+    r->np_map = spd;
+    r->wmap_kgps = sc->s_wc * wp * (r->rotor_in.pt_pa / 101325.0) / sqrt(r->rotor_in.tt_k / 288.15);
     r->eff = sc->s_eff * eff;
-    if (r->eff < 0.2) {
-        r->eff = 0.2;
+    if (r->eff < 0.05) {
+        r->eff = 0.05;
     }
     mdl_station_t ri;
     mdl_turbine_kernel(in, cool_in, cool_out, r->pr, r->eff, &ri, &r->out, &r->pw_w);

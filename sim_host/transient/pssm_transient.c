@@ -156,7 +156,7 @@ static int fig6(const char *dir, double hz, double mach)
            100.0 * (double)hits / (double)n);
     if (t_left > 0.0) {
         printf("fig6: run-down left the model's converged range at t = %.2f s (N2 %.1f %%): "
-               "sub-idle maps not implemented, run ends\n",
+               "below the low-speed map extension (docs/engine.md), run ends\n",
                t_left, to.eng.n2_pct);
     }
     snprintf(path, sizeof path, "%s/fig6.gp", dir);

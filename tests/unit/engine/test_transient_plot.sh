@@ -29,8 +29,8 @@ slam = [r for r in rows if 5.0 <= r["t_s"] <= 9.0]
 assert all(b["n2_pct"] >= a["n2_pct"] - 0.05 for a, b in zip(slam, slam[1:])), "N2 not monotonic"
 t95 = next(r["t_s"] for r in rows if r["t_s"] > 5 and r["fn_kn"] > 0.95 * top["fn_kn"])
 assert 1.5 < t95 - 5.0 < 5.0, t95
-assert chop["n2_pct"] < idle["n2_pct"] + 2.0 and chop["fn_kn"] < 5.0, chop
-assert cut["t_s"] > 32.0 and cut["flame"] == 0 and cut["n2_pct"] < chop["n2_pct"] - 1.0, cut
+assert chop["n2_pct"] < idle["n2_pct"] + 4.0 and chop["fn_kn"] < 5.0, chop
+assert cut["t_s"] > 32.0 and cut["flame"] == 0 and cut["n2_pct"] < chop["n2_pct"] - 20.0, cut
 print("fig6 ok: t95 %.2f s, max FN %.1f kN, rows %d" % (t95 - 5.0, top["fn_kn"], len(rows)))
 PY
 echo "transient plot ok ($OUT/fig6.png)"
