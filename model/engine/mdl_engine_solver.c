@@ -728,7 +728,7 @@ static void set_bounds(mdl_engine_t *e, struct mdl_solver *s)
             break;
         case K_F:
             s->lo[i] = 0.0;
-            s->hi[i] = 0.12;
+            s->hi[i] = 0.3; /* above stoichiometric: unburnt fuel (unlit or rich) */
             s->maxstep[i] = 2.0;
             break;
         default:

@@ -452,6 +452,113 @@ static void test_random_sequences(void **state)
     assert_true(n >= n_steps);
 }
 
+/* Flame-out in flight at 8 km Mach 0.9 (forced, malfunction hook), run-down
+ * with relight fuel; igniters on at 3 s: light-off, recovery to the initial
+ * speed on the acceleration limit.  Without igniters: no light-off. */
+static double relight_run(bool igniters, bool *lit_again, double *n2_min)
+{
+    mdl_engine_in_t in;
+    mdl_trans_in_t ti;
+    mdl_trans_out_t to;
+    mdl_solve_status_t st;
+    pla_in(&in, 8000.0, 0.9, 30.0);
+    assert_int_equal(mdl_engine_trans_init(&g_eng, &in, 1.0 / 70, &ti, &to, &st), 0);
+    const double wf0 = ti.wf_kgps, n20 = to.eng.n2_pct, r0 = wf0 / to.eng.p3_pa;
+    *lit_again = false;
+    *n2_min = n20;
+    bool out_seen = false;
+    for (int k = 1; k <= 70 * 25; ++k) {
+        double t = k / 70.0;
+        ti.malf.force_flameout = k == 70;
+        ti.igniters = igniters && t >= 3.0 && !to.flame_on;
+        if (t > 1.0 && !to.flame_on) {
+            ti.wf_kgps = 0.02 * to.eng.st[MDL_ST_3].w_kgps; /* relight fuel: FAR 0.02 */
+        } else if (t > 1.0) {
+            double lim = 1.3 * r0 * to.eng.p3_pa;
+            ti.wf_kgps = lim < wf0 ? lim : wf0;
+        }
+        assert_true(mdl_engine_trans_step(&g_eng, &ti, 1.0 / 70, &to, &st) >= 0);
+        assert_true(isfinite(to.eng.n2_pct) && isfinite(to.eng.fn_n));
+        out_seen = out_seen || (t > 1.0 && !to.flame_on);
+        if (out_seen && to.flame_on) {
+            *lit_again = true;
+        }
+        if (to.eng.n2_pct < *n2_min) {
+            *n2_min = to.eng.n2_pct;
+        }
+    }
+    assert_true(out_seen);
+    return to.eng.n2_pct / n20;
+}
+
+static void test_flameout_relight(void **state)
+{
+    (void)state;
+    bool lit;
+    double n2min;
+    double r = relight_run(true, &lit, &n2min);
+    print_message("relight at 8 km M0.9: lit again %d, N2 dipped to %.1f %%, final/initial N2 "
+                  "%.4f\n",
+                  lit, n2min, r);
+    assert_true(lit);
+    assert_true(n2min < 70.0); /* a real run-down happened */
+    assert_true(fabs(r - 1.0) < 0.01);
+    r = relight_run(false, &lit, &n2min);
+    print_message("no igniters: lit again %d, N2 at 25 s %.1f %% of initial\n", lit, 100 * r);
+    assert_false(lit);
+    assert_true(r < 0.8);
+}
+
+/* lean extinction: fuel cut to a quarter of idle at SLS puts the burner FAR
+ * below the extinction limit; the flame goes out and does not come back */
+static void test_lean_extinction(void **state)
+{
+    (void)state;
+    mdl_engine_in_t in;
+    mdl_trans_in_t ti;
+    mdl_trans_out_t to;
+    mdl_solve_status_t st;
+    pla_in(&in, 0.0, 0.0, g_data.sched.pla_idle_deg);
+    assert_int_equal(mdl_engine_trans_init(&g_eng, &in, 1.0 / 70, &ti, &to, &st), 0);
+    double far0 = to.eng.wf_kgps / to.eng.st[MDL_ST_3].w_kgps, n20 = to.eng.n2_pct;
+    ti.wf_kgps *= 0.25;
+    double t_out = -1.0;
+    for (int k = 1; k <= 70 * 3; ++k) {
+        assert_true(mdl_engine_trans_step(&g_eng, &ti, 1.0 / 70, &to, &st) >= 0);
+        if (t_out < 0.0 && !to.flame_on) {
+            t_out = k / 70.0;
+        }
+    }
+    print_message("idle FAR %.4f -> x0.25: flame out after %.3f s, N2 %.1f -> %.1f %%\n", far0,
+                  t_out, n20, to.eng.n2_pct);
+    assert_true(far0 * 0.25 < g_data.far_extinction);
+    assert_true(t_out > 0.0 && t_out < 0.1);
+    assert_false(to.flame_on);
+    assert_true(to.eng.n2_pct < n20 - 3.0);
+}
+
+/* compressor degradation hook: at held fuel, HPC efficiency -3 % gives a
+ * lower HPC efficiency, lower N2 and a hotter turbine after settling */
+static void test_hpc_degradation(void **state)
+{
+    (void)state;
+    mdl_engine_in_t in;
+    mdl_trans_in_t ti;
+    mdl_trans_out_t a, b;
+    mdl_solve_status_t st;
+    pla_in(&in, 0.0, 0.0, 60.0);
+    assert_int_equal(mdl_engine_trans_init(&g_eng, &in, 1.0 / 70, &ti, &a, &st), 0);
+    ti.malf.hpc_eff_delta = -0.03;
+    for (int k = 1; k <= 70 * 30; ++k) {
+        assert_true(mdl_engine_trans_step(&g_eng, &ti, 1.0 / 70, &b, &st) >= 0);
+    }
+    print_message("HPC eff %.4f -> %.4f: N2 %.2f -> %.2f %%, TBT %.0f -> %.0f K\n", a.eng.hpc_eff,
+                  b.eng.hpc_eff, a.eng.n2_pct, b.eng.n2_pct, a.eng.tbt_k, b.eng.tbt_k);
+    assert_true(b.eng.hpc_eff < a.eng.hpc_eff - 0.02);
+    assert_true(b.eng.tbt_k > a.eng.tbt_k + 5.0);
+    assert_true(fabs(b.dn2_rpm_per_s) < 5.0);
+}
+
 static void test_bad_inputs(void **state)
 {
     (void)state;
@@ -488,6 +595,9 @@ int main(void)
         cmocka_unit_test(test_soakage),
         cmocka_unit_test(test_no_alloc_per_step),
         cmocka_unit_test(test_random_sequences),
+        cmocka_unit_test(test_flameout_relight),
+        cmocka_unit_test(test_lean_extinction),
+        cmocka_unit_test(test_hpc_degradation),
         cmocka_unit_test(test_bad_inputs),
     };
     return cmocka_run_group_tests(tests, setup, teardown);
