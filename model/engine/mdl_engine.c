@@ -320,9 +320,14 @@ static void set_boundary(mdl_engine_t *e, const mdl_engine_in_t *in)
 
 static void finish_outputs(mdl_engine_t *e, const double *x, mdl_engine_out_t *o)
 {
-    const mdl_engine_data_t *d = &e->data;
     memset(o, 0, sizeof *o);
     mdl_solver_outputs(e, x, o);
+    mdl_engine_finish_outputs_derived(e, x, o);
+}
+
+void mdl_engine_finish_outputs_derived(mdl_engine_t *e, const double *x, mdl_engine_out_t *o)
+{
+    const mdl_engine_data_t *d = &e->data;
     for (int t = 0; t < T_COUNT; ++t) {
         mdl_station_t *s = &o->st[mdl_station_of_tear(t)];
         s->w_kgps = x[XST(t, 0)];

@@ -48,6 +48,11 @@ int mdl_solver_newton_rt(mdl_engine_t *e, double *x, int max_iter, double tol, b
                          bool broyden, double refresh_ratio, mdl_solve_status_t *st);
 /* Jacobian by finite differences at x and its factorisation (init of the transient) */
 int mdl_solver_prepare(mdl_engine_t *e, double *x);
+/* while set, every residual pass also writes the block outputs to o (so the
+ * last pass of a Newton solve leaves the outputs of its final iterate) */
+void mdl_solver_set_eval_out(mdl_engine_t *e, mdl_engine_out_t *o);
+/* derived outputs only (block outputs already in o from the last pass at x) */
+void mdl_engine_finish_outputs_derived(mdl_engine_t *e, const double *x, mdl_engine_out_t *o);
 unsigned mdl_solver_jac_stamp(const mdl_engine_t *e);
 /* point set-up and outputs (mdl_engine.c), shared with mdl_engine_trans.c */
 void mdl_engine_set_boundary(mdl_engine_t *e, const mdl_engine_in_t *in);

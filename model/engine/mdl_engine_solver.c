@@ -82,8 +82,11 @@ struct mdl_solver {
     double jdx[NX], rown[NX];
     int perm[NX], iperm[NX]; /* residual row -> matrix row (and back) */
     int refactor_count, factor_count;
-    unsigned jac_stamp; /* incremented by every finite-difference Jacobian */
-    bool dirty;         /* Broyden updates not yet factorised */
+    unsigned jac_stamp;         /* incremented by every finite-difference Jacobian */
+    bool dirty;                 /* Broyden updates not yet factorised */
+    double upd_abs;             /* sum |Broyden changes| since the last factorisation */
+    mdl_engine_out_t *eval_out; /* residual passes also fill these outputs (transient) */
+    double ax_abs;              /* sum |entries| at the last factorisation */
     long lazy_refactors;
     double xbest[NX], rbest[NX];
     char rname[NX][24];
@@ -813,8 +816,13 @@ void mdl_solver_residual(mdl_engine_t *e, const double *x, double *r)
 {
     struct mdl_solver *s = e->solver;
     for (int b = 0; b < B_COUNT; ++b) {
-        s->blk[b].fn(e, x, r, NULL);
+        s->blk[b].fn(e, x, r, s->eval_out);
     }
+}
+
+void mdl_solver_set_eval_out(mdl_engine_t *e, mdl_engine_out_t *o)
+{
+    e->solver->eval_out = o;
 }
 
 void mdl_solver_outputs(mdl_engine_t *e, const double *x, mdl_engine_out_t *out)
@@ -866,6 +874,11 @@ static int jacobian(mdl_engine_t *e, double *x, const double *r0, int *passes_x1
 static int factor(mdl_engine_t *e)
 {
     struct mdl_solver *s = e->solver;
+    s->upd_abs = 0.0;
+    s->ax_abs = 0.0;
+    for (int q = 0; q < s->nnz; ++q) {
+        s->ax_abs += fabs(s->ax[q]);
+    }
     if (!s->num) {
         s->num = klu_factor(s->ap, s->ai, s->ax, s->sym, &s->common);
         s->factor_count++;
@@ -912,7 +925,9 @@ static void schubert_update(mdl_engine_t *e, const double *x0, const double *x1,
         for (int q = s->ap[j]; q < s->ap[j + 1]; ++q) {
             int i = s->ai[q], ri = s->iperm[i];
             if (s->rown[i] > 1e-300) {
-                s->ax[q] += (r1[ri] - r0[ri] - s->jdx[i]) * du[j] / s->rown[i];
+                double d = (r1[ri] - r0[ri] - s->jdx[i]) * du[j] / s->rown[i];
+                s->ax[q] += d;
+                s->upd_abs += fabs(d);
             }
         }
     }
@@ -953,7 +968,8 @@ unsigned mdl_solver_jac_stamp(const mdl_engine_t *e)
  * previous call instead of refreshing it; broyden / refresh_ratio as in
  * mdl_solver_opts_t.  x returns the iterate of smallest residual. */
 static int newton_core(mdl_engine_t *e, double *x, int max_iter, double tol, bool carry,
-                       bool broyden, bool lazy, double refresh_ratio, mdl_solve_status_t *st)
+                       bool broyden, bool lazy, double refac_rel, double refresh_ratio,
+                       mdl_solve_status_t *st)
 {
     struct mdl_solver *s = e->solver;
     int passes_x100 = 0;
@@ -1078,7 +1094,9 @@ static int newton_core(mdl_engine_t *e, double *x, int max_iter, double tol, boo
             continue;
         }
         refresh = poor;
-        if (!refresh && broyden && factor(e) != 0) {
+        /* refactorise the updated matrix when the updates add up to more
+         * than refac_rel of it (0: after every update) */
+        if (!refresh && broyden && s->upd_abs > refac_rel * s->ax_abs && factor(e) != 0) {
             refresh = true;
         }
     }
@@ -1101,7 +1119,7 @@ static int newton_core(mdl_engine_t *e, double *x, int max_iter, double tol, boo
 
 int mdl_solver_newton(mdl_engine_t *e, double *x, int max_iter, double tol, mdl_solve_status_t *st)
 {
-    return newton_core(e, x, max_iter, tol, false, e->solver_opts.broyden, false,
+    return newton_core(e, x, max_iter, tol, false, e->solver_opts.broyden, false, 0.0,
                        e->solver_opts.refresh_ratio, st);
 }
 
@@ -1117,7 +1135,8 @@ int mdl_solver_prepare(mdl_engine_t *e, double *x)
 int mdl_solver_newton_rt(mdl_engine_t *e, double *x, int max_iter, double tol, bool carry,
                          bool broyden, double refresh_ratio, mdl_solve_status_t *st)
 {
-    return newton_core(e, x, max_iter, tol, carry, broyden, e->trans.lazy, refresh_ratio, st);
+    return newton_core(e, x, max_iter, tol, carry, broyden, e->trans.lazy, e->trans.refactor_rel,
+                       refresh_ratio, st);
 }
 
 void mdl_engine_klu_counts(const mdl_engine_t *e, int *factors, int *refactors)

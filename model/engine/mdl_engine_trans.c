@@ -37,11 +37,16 @@ static void op_of(const mdl_engine_t *e, const mdl_trans_in_t *in, mdl_engine_in
     op->pw_offtake_w = in->pw_offtake_w;
 }
 
-static void fill_out(mdl_engine_t *e, const double *x, double dt_s, mdl_trans_out_t *out)
+static void fill_out(mdl_engine_t *e, const double *x, double dt_s, bool evaluated,
+                     mdl_trans_out_t *out)
 {
     mdl_trans_state_t *t = &e->trans;
     const mdl_engine_data_t *d = &e->data;
-    mdl_engine_finish_outputs(e, x, &out->eng);
+    if (evaluated) {
+        mdl_engine_finish_outputs_derived(e, x, &out->eng);
+    } else {
+        mdl_engine_finish_outputs(e, x, &out->eng);
+    }
     out->dn1_rpm_per_s = dt_s > 0.0 ? (x[X_N1] - t->n1_old_rel) * d->des_n1_rpm / dt_s : 0.0;
     out->dn2_rpm_per_s = dt_s > 0.0 ? (x[X_N2] - t->n2_old_rel) * d->des_n2_rpm / dt_s : 0.0;
     out->pw_starter_w = t->pw_starter_w;
@@ -90,6 +95,7 @@ int mdl_engine_trans_init(mdl_engine_t *e, const mdl_engine_in_t *steady_in, dou
     t->max_iter = 5;
     t->tol = 1e-5;
     t->refresh_ratio = 0.5;
+    t->refactor_rel = 0.01;
     t->broyden = true;
     t->predict = true;
     t->dt_prev_s = dt_s;
@@ -115,7 +121,7 @@ int mdl_engine_trans_init(mdl_engine_t *e, const mdl_engine_in_t *steady_in, dou
     }
     t->jac_stamp = mdl_solver_jac_stamp(e);
     t->jac_dt_s = dt_s;
-    fill_out(e, x, 0.0, out);
+    fill_out(e, x, 0.0, false, out);
     for (int k = 0; k < MDL_SOAK_N; ++k) {
         out->t_metal_k[k] = t->t_metal_k[k];
     }
@@ -181,6 +187,9 @@ int mdl_engine_trans_step(mdl_engine_t *e, const mdl_trans_in_t *in, double dt_s
     x[X_WF] = op.wf_kgps;
     x[X_A8] = op.a8_m2;
     bool carry = mdl_solver_jac_stamp(e) == t->jac_stamp && fabs(dt_s / t->jac_dt_s - 1.0) < 0.01;
+    /* the residual passes write the block outputs as they go: the last pass of a
+     * converged solve is at the returned iterate, so no extra output pass */
+    mdl_solver_set_eval_out(e, &out->eng);
     int rc =
         mdl_solver_newton_rt(e, x, t->max_iter, t->tol, carry, t->broyden, t->refresh_ratio, st);
     if (rc != 0 && !(st->max_resid < 1e-3) && pf != 0.0 && st->iterations < t->max_iter) {
@@ -198,6 +207,7 @@ int mdl_engine_trans_step(mdl_engine_t *e, const mdl_trans_in_t *in, double dt_s
         *st = st2;
         t->stats.retries++;
     }
+    mdl_solver_set_eval_out(e, NULL);
     bool finite = isfinite(st->max_resid) && st->max_resid < 1.0;
     for (int i = 0; i < NX; ++i) {
         finite = finite && isfinite(x[i]);
@@ -227,7 +237,7 @@ int mdl_engine_trans_step(mdl_engine_t *e, const mdl_trans_in_t *in, double dt_s
     if (rc != 0) {
         t->stats.budget_hits++;
     }
-    fill_out(e, x, dt_s, out);
+    fill_out(e, x, dt_s, finite && rc == 0, out);
     for (int k = 0; k < MDL_SOAK_N; ++k) {
         const mdl_station_t *g = soak_gas(&out->eng, k);
         double tm = mdl_soak_update(e, k, t->t_metal_k[k], g, dt_s);

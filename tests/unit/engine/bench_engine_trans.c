@@ -77,6 +77,10 @@ static int prepare(int c)
     if (tl) {
         g_e.trans.tol = atof(tl);
     }
+    const char *rr = getenv("PSSM_TRANS_REFAC");
+    if (rr) {
+        g_e.trans.refactor_rel = atof(rr);
+    }
     const char *lz = getenv("PSSM_TRANS_LAZY");
     if (lz) {
         g_e.trans.lazy = atoi(lz) != 0;
