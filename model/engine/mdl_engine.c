@@ -60,6 +60,13 @@ void mdl_engine_data_defaults(mdl_engine_data_t *d)
     d->far_lightoff_min = 0.006;
     d->far_lightoff_max = 0.06;
     d->far_extinction = 0.003;
+    d->surge_on = true;
+    d->surge_flow_drop = 0.4;
+    d->surge_eff_drop = 0.1;
+    d->surge_collapse_s = 0.03;
+    d->surge_hold_s = 0.1;
+    d->surge_recover_s = 0.4;
+    d->surge_lock_count = 3;
     d->soak_on = false;
     d->soak_flow_exp = 0.8;
     for (int k = 0; k < MDL_SOAK_N; ++k) {

@@ -127,6 +127,12 @@ typedef struct {
     double soak_flow_exp;   /* film coefficient ~ (W/W_des)^exp */
     double soak_mcp_jpk[3]; /* metal heat capacity: burner, HPT, LPT */
     double soak_tau_s[3];   /* time constant at design flow */
+    /* surge event model */
+    bool surge_on;          /* HPC crossing its surge line starts a surge event */
+    double surge_flow_drop; /* flow capacity collapse at the bottom of the event */
+    double surge_eff_drop;  /* efficiency loss at the bottom of the event */
+    double surge_collapse_s, surge_hold_s, surge_recover_s;
+    int surge_lock_count; /* this many events within 3 s lock into rotating stall */
     /* maps */
     mdl_map_t map_fan, map_hpc, map_hpt, map_lpt;
     /* schedules */
@@ -228,6 +234,7 @@ typedef struct {
     bool force_flameout;          /* extinguish the burner now (relight needs igniters) */
     double hpc_eff_delta;         /* HPC efficiency change (e.g. -0.03) */
     double hpc_flow_delta;        /* HPC flow capacity change (e.g. -0.03) */
+    bool force_surge;             /* start an HPC surge event now */
 } mdl_malf_t;
 
 typedef struct {
@@ -246,6 +253,8 @@ typedef struct {
     double t_metal_k[MDL_SOAK_N], dt_metal_k_per_s[MDL_SOAK_N], q_soak_w[MDL_SOAK_N];
     double pw_starter_w, pw_drag_lp_w, pw_drag_hp_w;
     bool flame_on, starter_engaged;
+    int surge_phase; /* 0 none, 1 collapse, 2 recovery, 3 locked stall */
+    int surge_count; /* surge events since init */
 } mdl_trans_out_t;
 
 typedef struct {
@@ -273,6 +282,9 @@ typedef struct {
     double tol;           /* scaled residual tolerance */
     double refresh_ratio; /* refresh when |r| contracts less than this */
     double pw_starter_w, pw_drag_w[2], q_soak_w[MDL_SOAK_N];
+    /* surge event model (mdl_surge.c) */
+    int surge_phase, surge_count, surge_recent;
+    double surge_t_s, surge_wf_kgps, surge_dw, surge_deff, last_hpc_sm_pct;
     mdl_trans_stats_t stats;
 } mdl_trans_state_t;
 

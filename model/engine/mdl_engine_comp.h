@@ -121,6 +121,9 @@ void mdl_soak_apply(mdl_station_t *s, double q_w);
 double mdl_soak_update(const mdl_engine_t *e, int k, double t_metal_k, const mdl_station_t *g,
                        double dt_s);
 
+/* ---- HPC surge event model (mdl_surge.c): sets trans.surge_dw / surge_deff ---- */
+void mdl_surge_update(mdl_engine_t *e, const mdl_trans_in_t *in, double wf_kgps, double dt_s);
+
 /* ---- schedules (mdl_sched.c) ---- */
 double mdl_sched_n1c_demand(const mdl_sched_t *s, double pla_deg);
 double mdl_sched_vigv(const mdl_sched_t *s, double n1c_pct);

@@ -455,6 +455,23 @@ int mdl_engine_data_load(const char *path, mdl_engine_data_t *d, char *err, size
             num(&c, pg, "tau_s", &d->soak_tau_s[k], 0.01, 1e4, 0);
         }
     }
+    config_setting_t *sg = e ? opt_group(&c, e, "surge") : NULL;
+    if (sg && !c.failed) {
+        config_setting_t *en = config_setting_get_member(sg, "enabled");
+        if (en && config_setting_type(en) != CONFIG_TYPE_BOOL) {
+            fail(&c, en, "engine.surge.enabled", "must be true or false");
+        } else if (en) {
+            d->surge_on = config_setting_get_bool(en) != 0;
+        }
+        num(&c, sg, "flow_drop", &d->surge_flow_drop, 0, 0.9, 1);
+        num(&c, sg, "eff_drop", &d->surge_eff_drop, 0, 0.5, 1);
+        num(&c, sg, "collapse_s", &d->surge_collapse_s, 0.005, 1, 1);
+        num(&c, sg, "hold_s", &d->surge_hold_s, 0, 2, 1);
+        num(&c, sg, "recover_s", &d->surge_recover_s, 0.01, 5, 1);
+        double lc = (double)d->surge_lock_count;
+        num(&c, sg, "lock_count", &lc, 0, 20, 1);
+        d->surge_lock_count = (int)lc;
+    }
     config_setting_t *vg = e ? group(&c, e, "vigv") : NULL;
     num(&c, vg, "dwc_per_deg", &d->vigv_dwc_per_deg, -0.1, 0.1, 0);
     num(&c, vg, "dpr_per_deg", &d->vigv_dpr_per_deg, -0.1, 0.1, 0);

@@ -53,6 +53,9 @@ static void fill_out(mdl_engine_t *e, const double *x, double dt_s, bool evaluat
     out->pw_drag_lp_w = t->pw_drag_w[0];
     out->pw_drag_hp_w = t->pw_drag_w[1];
     out->flame_on = t->flame_on;
+    out->surge_phase = t->surge_phase;
+    out->surge_count = t->surge_count;
+    t->last_hpc_sm_pct = out->eng.hpc_sm_pct;
     out->starter_engaged = t->pw_starter_w > 0.0;
 }
 
@@ -174,6 +177,7 @@ int mdl_engine_trans_step(mdl_engine_t *e, const mdl_trans_in_t *in, double dt_s
         return -2;
     }
     flame_logic(e, in, op.wf_kgps);
+    mdl_surge_update(e, in, op.wf_kgps, dt_s);
     t->in = *in;
     t->dt_s = dt_s;
     mdl_engine_set_boundary(e, &op);

@@ -16,7 +16,7 @@ void mdl_hpc_eval(const mdl_engine_t *e, const mdl_station_t *in, double n2_rel,
     r->nc_map = spd;
     r->wc_kgps = sc->s_wc * wc;
     if (e->trans.active) { /* malfunction hook: degraded compressor */
-        r->wc_kgps *= 1.0 + e->trans.in.malf.hpc_flow_delta;
+        r->wc_kgps *= 1.0 + e->trans.in.malf.hpc_flow_delta + e->trans.surge_dw;
     }
     r->wmap_kgps = r->wc_kgps * (in->pt_pa / 101325.0) / sqrt(in->tt_k / 288.15);
     r->pr = 1.0 + sc->s_pr * (pr - 1.0);
@@ -26,7 +26,7 @@ void mdl_hpc_eval(const mdl_engine_t *e, const mdl_station_t *in, double n2_rel,
     double pr_surge = 1.0 + sc->s_pr * (prs - 1.0);
     r->eff = sc->s_eff * eff;
     if (e->trans.active) {
-        r->eff += e->trans.in.malf.hpc_eff_delta;
+        r->eff += e->trans.in.malf.hpc_eff_delta + e->trans.surge_deff;
     }
     if (r->eff < 0.2) {
         r->eff = 0.2;

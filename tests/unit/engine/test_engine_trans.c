@@ -559,6 +559,55 @@ static void test_hpc_degradation(void **state)
     assert_true(fabs(b.dn2_rpm_per_s) < 5.0);
 }
 
+/* surge event model: a forced surge at max dry collapses P3 and core flow and
+ * recovers; three surges within 3 s lock into rotating stall (P3 held low)
+ * until the fuel is reduced */
+static void test_surge_event(void **state)
+{
+    (void)state;
+    mdl_engine_in_t in;
+    mdl_trans_in_t ti;
+    mdl_trans_out_t to;
+    mdl_solve_status_t st;
+    pla_in(&in, 0.0, 0.0, g_data.sched.pla_max_dry_deg);
+    assert_int_equal(mdl_engine_trans_init(&g_eng, &in, 1.0 / 70, &ti, &to, &st), 0);
+    const double p30 = to.eng.p3_pa, wf0 = ti.wf_kgps;
+    double p3_min = p30, p3_lock = 0.0, p3_end = 0.0;
+    int phase_max = 0;
+    for (int k = 1; k <= 70 * 8; ++k) {
+        double t = k / 70.0;
+        ti.malf.force_surge = k == 70 || k == 140 || k == 210; /* 1, 2, 3 s */
+        ti.wf_kgps = t > 4.0 ? 0.6 * wf0 : wf0;
+        assert_true(mdl_engine_trans_step(&g_eng, &ti, 1.0 / 70, &to, &st) >= 0);
+        assert_true(isfinite(to.eng.p3_pa) && isfinite(to.eng.n2_pct));
+        if (t < 2.0 && to.eng.p3_pa < p3_min) {
+            p3_min = to.eng.p3_pa;
+        }
+        if (to.surge_phase > phase_max) {
+            phase_max = to.surge_phase;
+        }
+        if (k == 70 * 2 - 5) {
+            assert_true(rel(to.eng.p3_pa, p30) < 0.02); /* recovered before the 2nd surge */
+        }
+        if (k == 70 * 4 - 1) {
+            p3_lock = to.eng.p3_pa;
+            assert_int_equal(to.surge_phase, 3); /* locked in stall */
+        }
+        p3_end = to.eng.p3_pa;
+    }
+    print_message("surge: P3 %.2f -> min %.2f MPa, locked stall %.2f MPa, after fuel cut to 60 %% "
+                  "%.2f MPa (phase %d, %d events)\n",
+                  p30 / 1e6, p3_min / 1e6, p3_lock / 1e6, p3_end / 1e6, to.surge_phase,
+                  to.surge_count);
+    assert_true(p3_min < 0.75 * p30);
+    assert_true(p3_lock < 0.95 * p30);
+    assert_int_equal(to.surge_phase, 0);
+    assert_int_equal(to.surge_count, 3);
+    assert_true(phase_max == 3);
+    /* after unlocking at 60 % fuel the engine settles on the steady 60 %-fuel point */
+    assert_true(p3_end < p30 && p3_end > 0.5 * p30);
+}
+
 static void test_bad_inputs(void **state)
 {
     (void)state;
@@ -598,6 +647,7 @@ int main(void)
         cmocka_unit_test(test_flameout_relight),
         cmocka_unit_test(test_lean_extinction),
         cmocka_unit_test(test_hpc_degradation),
+        cmocka_unit_test(test_surge_event),
         cmocka_unit_test(test_bad_inputs),
     };
     return cmocka_run_group_tests(tests, setup, teardown);
