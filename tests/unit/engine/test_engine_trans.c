@@ -13,6 +13,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include <cmocka.h>
 
@@ -608,6 +609,68 @@ static void test_surge_event(void **state)
     assert_true(p3_end < p30 && p3_end > 0.5 * p30);
 }
 
+/* bad transient data keys: file:line:key messages */
+static void bad_key(const char *from, const char *to, const char *expect)
+{
+    const char *r = getenv("PSSM_ROOT");
+    char root[600], p[700];
+    snprintf(root, sizeof root, "%s", r ? r : ".");
+    snprintf(p, sizeof p, "%s/data/engines/ej200_class.cfg", root);
+    FILE *f = fopen(p, "r");
+    assert_non_null(f);
+    static char src[40000], out[48000];
+    size_t n = fread(src, 1, sizeof src - 1, f);
+    fclose(f);
+    src[n] = '\0';
+    /* absolute map/schedule paths so the copy in /tmp finds them */
+    size_t o = 0;
+    for (const char *q = src; *q && o < sizeof out - 700;) {
+        if (strncmp(q, "\"../maps/", 9) == 0) {
+            o += (size_t)snprintf(out + o, sizeof out - o, "\"%s/data/maps/", root);
+            q += 9;
+        } else if (strncmp(q, "\"ej200_class_sched.cfg", 22) == 0) {
+            o += (size_t)snprintf(out + o, sizeof out - o,
+                                  "\"%s/data/engines/ej200_class_sched.cfg", root);
+            q += 22;
+        } else if (strncmp(q, from, strlen(from)) == 0) {
+            o += (size_t)snprintf(out + o, sizeof out - o, "%s", to);
+            q += strlen(from);
+        } else {
+            out[o++] = *q++;
+        }
+    }
+    out[o] = '\0';
+    char tmp[] = "/tmp/pssm_trans_badXXXXXX";
+    int fd = mkstemp(tmp);
+    assert_true(fd >= 0);
+    FILE *w = fdopen(fd, "w");
+    fputs(out, w);
+    fclose(w);
+    static mdl_engine_data_t d;
+    char err[512];
+    int rc = mdl_engine_data_load(tmp, &d, err, sizeof err);
+    remove(tmp);
+    print_message("%s\n", rc ? err : "(loaded)");
+    assert_int_not_equal(rc, 0);
+    assert_non_null(strstr(err, expect));
+    assert_non_null(strstr(err, "/tmp/pssm_trans_bad")); /* file:line: */
+}
+
+static void test_bad_transient_keys(void **state)
+{
+    (void)state;
+    bad_key("stall_torque_nm = 260.0", "stall_torque_nm = -5.0",
+            "key 'engine.starter.stall_torque_nm': value -5 outside");
+    bad_key("enabled = true;  flow_exponent", "enabled = 3;  flow_exponent",
+            "key 'engine.soakage.enabled': must be true or false");
+    bad_key("far_lightoff_max = 0.05", "far_lightoff_max = 0.001",
+            "engine.ignition.far_lightoff_max': must exceed far_lightoff_min");
+    bad_key("lpt = { mcp_jpk = 35000.0;  tau_s = 6.0; };", "",
+            "key 'engine.soakage.lpt': missing group");
+    bad_key("recover_s = 0.4;", "recover_s = \"slow\";",
+            "engine.surge.recover_s': must be a number");
+}
+
 static void test_bad_inputs(void **state)
 {
     (void)state;
@@ -648,6 +711,7 @@ int main(void)
         cmocka_unit_test(test_lean_extinction),
         cmocka_unit_test(test_hpc_degradation),
         cmocka_unit_test(test_surge_event),
+        cmocka_unit_test(test_bad_transient_keys),
         cmocka_unit_test(test_bad_inputs),
     };
     return cmocka_run_group_tests(tests, setup, teardown);
