@@ -609,6 +609,52 @@ static void test_surge_event(void **state)
     assert_true(p3_end < p30 && p3_end > 0.5 * p30);
 }
 
+/* second engine without any transient data groups (defaults): slam idle ->
+ * max dry on the acceleration limit, then settle on the steady answer */
+static void test_second_engine(void **state)
+{
+    (void)state;
+    const char *r = getenv("PSSM_ROOT");
+    char p[600], err[512];
+    snprintf(p, sizeof p, "%s/data/engines/f404_class.cfg", r ? r : ".");
+    static mdl_engine_data_t d;
+    static mdl_engine_t e;
+    assert_int_equal(mdl_engine_data_load(p, &d, err, sizeof err), 0);
+    assert_int_equal(mdl_engine_init(&e, &d, err, sizeof err), 0);
+    mdl_engine_in_t in;
+    mdl_engine_out_t idle, dry;
+    mdl_solve_status_t st;
+    pla_in(&in, 0.0, 0.0, d.sched.pla_max_dry_deg);
+    assert_int_equal(mdl_engine_solve_steady(&e, &in, false, &dry, &st), 0);
+    pla_in(&in, 0.0, 0.0, d.sched.pla_idle_deg);
+    assert_int_equal(mdl_engine_solve_steady(&e, &in, false, &idle, &st), 0);
+    mdl_trans_in_t ti;
+    mdl_trans_out_t to;
+    assert_int_equal(mdl_engine_trans_init(&e, &in, 1.0 / 70, &ti, &to, &st), 0);
+    double r0 = idle.wf_kgps / idle.p3_pa, r1 = dry.wf_kgps / dry.p3_pa, t90 = -1.0;
+    for (int k = 1; k <= 70 * 40; ++k) {
+        double f = (to.eng.n2_pct - idle.n2_pct) / (dry.n2_pct - idle.n2_pct);
+        f = f < 0.0 ? 0.0 : (f > 1.0 ? 1.0 : f);
+        double lim = 1.3 * (r0 + f * (r1 - r0)) * to.eng.p3_pa;
+        ti.wf_kgps = lim < dry.wf_kgps ? lim : dry.wf_kgps;
+        ti.vigv_deg = idle.vigv_deg + f * (dry.vigv_deg - idle.vigv_deg);
+        ti.a8_m2 = idle.a8_m2 + f * (dry.a8_m2 - idle.a8_m2);
+        assert_true(mdl_engine_trans_step(&e, &ti, 1.0 / 70, &to, &st) >= 0);
+        assert_true(isfinite(to.eng.fn_n));
+        if (t90 < 0.0 && to.eng.fn_n > 0.9 * dry.fn_n) {
+            t90 = k / 70.0;
+        }
+    }
+    print_message("%s: idle -> max dry 90 %% thrust after %.2f s; settled FN %.1f vs %.1f N, "
+                  "budget hits %ld of %ld\n",
+                  d.name, t90, to.eng.fn_n, dry.fn_n, e.trans.stats.budget_hits,
+                  e.trans.stats.steps);
+    assert_true(t90 > 0.5 && t90 < 8.0);
+    assert_true(rel(to.eng.fn_n, dry.fn_n) < 1e-3);
+    assert_true(rel(to.eng.n2_rpm, dry.n2_rpm) < 5e-4);
+    mdl_engine_free(&e);
+}
+
 /* bad transient data keys: file:line:key messages */
 static void bad_key(const char *from, const char *to, const char *expect)
 {
@@ -711,6 +757,7 @@ int main(void)
         cmocka_unit_test(test_lean_extinction),
         cmocka_unit_test(test_hpc_degradation),
         cmocka_unit_test(test_surge_event),
+        cmocka_unit_test(test_second_engine),
         cmocka_unit_test(test_bad_transient_keys),
         cmocka_unit_test(test_bad_inputs),
     };
