@@ -274,9 +274,10 @@ typedef struct {
     unsigned jac_stamp;                       /* solver Jacobian stamp after our last step */
     double jac_dt_s;                          /* step size the carried Jacobian was built for */
     bool broyden;                             /* Schubert updates between refreshes (default on) */
-    double refactor_rel; /* refactorise when Broyden changes exceed this share of |J| */
-    bool lazy;           /* refactor the Broyden-updated matrix only on poor contraction */
-    bool predict;        /* start from the linear extrapolation of the last two steps */
+    double refresh_floor; /* no refresh on poor contraction below this residual */
+    double refactor_rel;  /* refactorise when Broyden changes exceed this share of |J| */
+    bool lazy;            /* refactor the Broyden-updated matrix only on poor contraction */
+    bool predict;         /* start from the linear extrapolation of the last two steps */
     double dt_prev_s;
     int max_iter;         /* iteration budget per step (5) */
     double tol;           /* scaled residual tolerance */

@@ -969,7 +969,7 @@ unsigned mdl_solver_jac_stamp(const mdl_engine_t *e)
  * mdl_solver_opts_t.  x returns the iterate of smallest residual. */
 static int newton_core(mdl_engine_t *e, double *x, int max_iter, double tol, bool carry,
                        bool broyden, bool lazy, double refac_rel, double refresh_ratio,
-                       mdl_solve_status_t *st)
+                       double refresh_floor, mdl_solve_status_t *st)
 {
     struct mdl_solver *s = e->solver;
     int passes_x100 = 0;
@@ -1068,6 +1068,9 @@ static int newton_core(mdl_engine_t *e, double *x, int max_iter, double tol, boo
         }
         double ratio = sqrt(fnew / (f > 0.0 ? f : 1e-300));
         bool poor = !(ratio < refresh_ratio);
+        if (poor && refresh_floor > 0.0 && norminf(s->rt, NULL) < refresh_floor) {
+            poor = false; /* nearly there: the carried Jacobian will do */
+        }
         if (broyden && !poor) {
             schubert_update(e, x, s->xt, s->r, s->rt);
         }
@@ -1120,7 +1123,7 @@ static int newton_core(mdl_engine_t *e, double *x, int max_iter, double tol, boo
 int mdl_solver_newton(mdl_engine_t *e, double *x, int max_iter, double tol, mdl_solve_status_t *st)
 {
     return newton_core(e, x, max_iter, tol, false, e->solver_opts.broyden, false, 0.0,
-                       e->solver_opts.refresh_ratio, st);
+                       e->solver_opts.refresh_ratio, 0.0, st);
 }
 
 int mdl_solver_prepare(mdl_engine_t *e, double *x)
@@ -1136,7 +1139,7 @@ int mdl_solver_newton_rt(mdl_engine_t *e, double *x, int max_iter, double tol, b
                          bool broyden, double refresh_ratio, mdl_solve_status_t *st)
 {
     return newton_core(e, x, max_iter, tol, carry, broyden, e->trans.lazy, e->trans.refactor_rel,
-                       refresh_ratio, st);
+                       refresh_ratio, e->trans.refresh_floor, st);
 }
 
 void mdl_engine_klu_counts(const mdl_engine_t *e, int *factors, int *refactors)

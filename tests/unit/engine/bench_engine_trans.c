@@ -77,6 +77,14 @@ static int prepare(int c)
     if (tl) {
         g_e.trans.tol = atof(tl);
     }
+    const char *ra = getenv("PSSM_TRANS_RATIO");
+    if (ra) {
+        g_e.trans.refresh_ratio = atof(ra);
+    }
+    const char *rf = getenv("PSSM_TRANS_FLOOR");
+    if (rf) {
+        g_e.trans.refresh_floor = atof(rf);
+    }
     const char *rr = getenv("PSSM_TRANS_REFAC");
     if (rr) {
         g_e.trans.refactor_rel = atof(rr);
