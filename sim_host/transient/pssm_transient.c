@@ -165,19 +165,20 @@ static int fig6(const char *dir, double hz, double mach)
         fprintf(stderr, "pssm_transient: %s: cannot write\n", path);
         return 1;
     }
-    fprintf(gp,
-            "set terminal pngcairo size 1000,600 noenhanced\n"
-            "set output '%s/fig6.png'\n"
-            "set datafile separator ','\n"
-            "set title 'PSSM %s transient, Mach %.2f SLS ISA, %g Hz, open loop "
-            "(idle, slam to max reheat, chop, fuel shut-off, run-down)'\n"
-            "set xlabel 'time (s)'\nset ylabel 'N2 (%%)'\nset y2label 'net thrust (kN)'\n"
-            "set ytics nomirror\nset y2tics\nset grid\nset key bottom center\n"
-            "set yrange [0:110]\nset y2range [0:100]\n"
-            "plot '%s/fig6.csv' every ::1 using 1:3 with lines lw 2 title 'N2 (%%)', "
-            "'' every ::1 using 1:4 axes x1y2 with lines lw 2 title 'FN (kN)', "
-            "'' every ::1 using 1:2 with lines lw 1 dt 2 title 'N1 (%%)'\n",
-            dir, g_d.name, mach, hz, dir);
+    fprintf(
+        gp,
+        "set terminal pngcairo size 1000,600 noenhanced\n"
+        "set output '%s/fig6.png'\n"
+        "set datafile separator ','\n"
+        "set title 'PSSM %s transient, Mach %.2f SLS ISA, %g Hz, open loop "
+        "(idle, slam to max reheat, chop, fuel shut-off, run-down; windmill start not modelled)'\n"
+        "set xlabel 'time (s)'\nset ylabel 'N2 (%%)'\nset y2label 'net thrust (kN)'\n"
+        "set ytics nomirror\nset y2tics\nset grid\nset key bottom center\n"
+        "set yrange [0:110]\nset y2range [0:100]\n"
+        "plot '%s/fig6.csv' every ::1 using 1:3 with lines lw 2 title 'N2 (%%)', "
+        "'' every ::1 using 1:4 axes x1y2 with lines lw 2 title 'FN (kN)', "
+        "'' every ::1 using 1:2 with lines lw 1 dt 2 title 'N1 (%%)'\n",
+        dir, g_d.name, mach, hz, dir);
     fclose(gp);
     char cmd[1400];
     snprintf(cmd, sizeof cmd, "gnuplot '%s/fig6.gp'", dir);
