@@ -671,10 +671,10 @@ static int solve_pla(mdl_engine_t *e, double *x, mdl_solve_status_t *st, mdl_eng
         bool is_floor = e->lim_target == MDL_LIM_IDLE || e->lim_target == MDL_LIM_FARMIN;
         if (worst != 0) {
             e->lim_target = (mdl_limiter_t)worst; /* lowest fuel wins */
-        } else if (is_max && out->n1c_pct > n1c_dem * (1.0 + tol)) {
-            e->lim_target = MDL_LIM_N1DEM; /* limiter no longer needed */
-        } else if (is_floor && out->n1c_pct < n1c_dem * (1.0 - tol)) {
-            e->lim_target = MDL_LIM_N1DEM; /* demand above the floor */
+        } else if ((is_max && out->n1c_pct > n1c_dem * (1.0 + tol)) ||
+                   (is_floor && out->n1c_pct < n1c_dem * (1.0 - tol))) {
+            /* a maximum limiter no longer needed, or the demand above a floor */
+            e->lim_target = MDL_LIM_N1DEM;
         } else if (e->lim_target != MDL_LIM_FARMIN && !is_max &&
                    out->st[MDL_ST_4].far < s->far_min * (1.0 - tol)) {
             e->lim_target = MDL_LIM_FARMIN;

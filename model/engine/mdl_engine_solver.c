@@ -23,11 +23,11 @@
 #define MAX_IN   24
 #define MAX_ROWS 20
 
-typedef void (*block_fn)(mdl_engine_t *e, const double *x, double *r, mdl_engine_out_t *out);
+typedef void (*block_fn_t)(mdl_engine_t *e, const double *x, double *r, mdl_engine_out_t *out);
 
 typedef struct {
     const char *name;
-    block_fn fn;
+    block_fn_t fn;
     int n_in, in[MAX_IN];
     int own_row[MAX_IN]; /* >= 0: the input is this block's own torn output, r = (c - x)/s
                             depends on it through that row only, with d r / d u = -1 */

@@ -119,8 +119,8 @@ static int fig6(const char *dir, double hz, double mach)
     double t_rh = -1.0, t95 = -1.0, t_left = -1.0;
     long n = 0, hits = 0;
     int bad_run = 0;
-    for (long k = 1; k * dt <= t_end + 1e-9; ++k) {
-        double t = k * dt;
+    for (long k = 1; (double)k * dt <= t_end + 1e-9; ++k) {
+        double t = (double)k * dt;
         bool up = t >= t_slam && t < t_chop;
         demand(&p, &to.eng, up, dt, &t_rh, &ti);
         ti.hp_shutoff_open = t < t_cut;

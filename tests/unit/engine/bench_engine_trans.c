@@ -189,7 +189,7 @@ int main(int argc, char **argv)
                 fprintf(stderr, "bench_engine_trans: case %d does not initialise\n", c);
                 return 1;
             }
-            bench_steps(c, STEPS, t + r * STEPS, tc + r * STEPS);
+            bench_steps(c, STEPS, t + (ptrdiff_t)r * STEPS, tc + (ptrdiff_t)r * STEPS);
         }
         qsort(t, N, sizeof t[0], cmp);
         qsort(tc, N, sizeof tc[0], cmp);
