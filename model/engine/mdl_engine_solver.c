@@ -88,7 +88,7 @@ struct mdl_solver {
     mdl_engine_out_t *eval_out; /* residual passes also fill these outputs (transient) */
     double ax_abs;              /* sum |entries| at the last factorisation */
     long lazy_refactors;
-    double xbest[NX], rbest[NX];
+    double xbest[NX];
     char rname[NX][24];
 };
 
