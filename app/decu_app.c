@@ -466,6 +466,15 @@ int decu_app_lockstep_frame(decu_app_t *app, uint64_t timeout_ns)
     return 1;
 }
 
+/* The exit report, also every cfg.stats_period_frames frames (--stats-period),
+ * printed between frames (after the frame's answer has gone out). */
+static void report_if_due(const decu_app_t *app, uint64_t frames)
+{
+    if ((app->cfg.stats_period_frames != 0u) && ((frames % app->cfg.stats_period_frames) == 0u)) {
+        decu_app_report(app);
+    }
+}
+
 static int run_lockstep(decu_app_t *app)
 {
     const uint64_t timeout_ns = (uint64_t)app->cfg.sync_timeout_ms * 1000000u;
@@ -487,6 +496,7 @@ static int run_lockstep(decu_app_t *app)
             continue;
         }
         frames++;
+        report_if_due(app, frames);
     }
     return 0;
 }
@@ -522,6 +532,7 @@ static int run_realtime(decu_app_t *app)
         hal_wdg_kick();
         k++;
         frames++;
+        report_if_due(app, frames);
     }
     return 0;
 }

@@ -38,6 +38,8 @@ static void usage(int fd)
         "  -w, --watchdog MS       software watchdog: exit 3 when a frame loop stalls\n"
         "                          for MS ms (default 0 = off)\n"
         "  -l, --log-level L       error, warn, info (default) or debug\n"
+        "  -s, --stats-period S    also print the statistics report every S seconds\n"
+        "                          of frames (default 0 = only at exit)\n"
         "  -V, --version           print the version record and exit\n"
         "  -h, --help              this text\n"
         "\n"
@@ -101,6 +103,7 @@ static int parse_args(int argc, char **argv, decu_config_t *cfg)
         {"sync-timeout", required_argument, NULL, 't'},
         {"watchdog", required_argument, NULL, 'w'},
         {"log-level", required_argument, NULL, 'l'},
+        {"stats-period", required_argument, NULL, 's'},
         {"version", no_argument, NULL, 'V'},
         {"help", no_argument, NULL, 'h'},
         {NULL, 0, NULL, 0},
@@ -109,7 +112,7 @@ static int parse_args(int argc, char **argv, decu_config_t *cfg)
     int status = -1;
     uint64_t v = 0u;
     while ((!done) && (status < 0)) {
-        const int c = getopt_long(argc, argv, "e:a:n:c:f:t:w:l:Vh", opts, NULL);
+        const int c = getopt_long(argc, argv, "e:a:n:c:f:t:w:l:s:Vh", opts, NULL);
         switch (c) {
         case -1:
             done = true;
@@ -157,6 +160,15 @@ static int parse_args(int argc, char **argv, decu_config_t *cfg)
         case 'w':
             if (parse_ms("watchdog", optarg, 0u, &cfg->watchdog_ms) != 0) {
                 status = 2;
+            }
+            break;
+        case 's':
+            if ((parse_u64(optarg, &v) != 0) || (v > 86400u)) {
+                decu_console(STDERR_FILENO,
+                             "decu: --stats-period takes seconds (0..86400), not '%s'\n", optarg);
+                status = 2;
+            } else {
+                cfg->stats_period_frames = (uint32_t)(v * DECU_MINOR_HZ);
             }
             break;
         case 'l':

@@ -9,10 +9,13 @@ ROOT=${PSSM_ROOT:-$(cd "$(dirname "$0")/../.." && pwd)}
 BUILD=${PSSM_BUILD:-$ROOT/build}
 BIN=$BUILD/x86_uxbus/bin
 export PSSM_UXBUS_NAMESPACE="rt$$"
-out=$("$BIN/decu" --engine-bus rt1 --clock realtime --frames 280 2>&1)
+out=$("$BIN/decu" --engine-bus rt1 --clock realtime --frames 280 --stats-period 1 2>&1)
 echo "$out"
 echo "$out" | grep -q "real-time clock"
-line=$(echo "$out" | grep 'report: frames')
+# --stats-period 1: a report after 140 and 280 frames, and the exit report.
+n_reports=$(echo "$out" | grep -c 'report: frames')
+[ "$n_reports" -eq 3 ] || { echo "FAIL: $n_reports reports, expected 3"; exit 1; }
+line=$(echo "$out" | grep 'report: frames' | tail -1)
 run=$(echo "$line" | sed 's/.*frames \([0-9]*\) overruns.*/\1/')
 skipped=$(echo "$line" | sed 's/.*skipped \([0-9]*\);.*/\1/')
 [ "$run" -eq 280 ] || { echo "FAIL: ran $run frames, expected 280"; exit 1; }
