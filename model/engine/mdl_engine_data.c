@@ -59,7 +59,6 @@ static config_setting_t *group(ctx_t *c, const config_setting_t *g, const char *
     return s;
 }
 
-/* number with range check; opt: absent keeps *v */
 /* optional group: NULL when absent, error when not a group */
 static config_setting_t *opt_group(ctx_t *c, const config_setting_t *g, const char *key)
 {
@@ -70,19 +69,29 @@ static config_setting_t *opt_group(ctx_t *c, const config_setting_t *g, const ch
     return group(c, g, key);
 }
 
+/* The setting KEY of group G with its path in P, or NULL: after an earlier
+ * failure, without a group, or when absent (an error unless OPT). */
+static config_setting_t *member(ctx_t *c, const config_setting_t *g, const char *key, char *p,
+                                size_t n, int opt)
+{
+    if (!g || c->failed) {
+        return NULL;
+    }
+    keypath(g, key, p, n);
+    config_setting_t *s = config_setting_get_member(g, key);
+    if (!s && !opt) {
+        fail(c, g, p, "missing");
+    }
+    return s;
+}
+
+/* number with range check; opt: absent keeps *v */
 static void num(ctx_t *c, const config_setting_t *g, const char *key, double *v, double lo,
                 double hi, int opt)
 {
     char p[160];
-    if (!g || c->failed) {
-        return;
-    }
-    keypath(g, key, p, sizeof p);
-    config_setting_t *s = config_setting_get_member(g, key);
+    config_setting_t *s = member(c, g, key, p, sizeof p, opt);
     if (!s) {
-        if (!opt) {
-            fail(c, g, p, "missing");
-        }
         return;
     }
     int t = config_setting_type(s);
@@ -100,18 +109,12 @@ static void num(ctx_t *c, const config_setting_t *g, const char *key, double *v,
     *v = x;
 }
 
+/* string; opt: absent keeps OUT */
 static void str(ctx_t *c, const config_setting_t *g, const char *key, char *out, size_t n, int opt)
 {
     char p[160];
-    if (!g || c->failed) {
-        return;
-    }
-    keypath(g, key, p, sizeof p);
-    config_setting_t *s = config_setting_get_member(g, key);
+    config_setting_t *s = member(c, g, key, p, sizeof p, opt);
     if (!s) {
-        if (!opt) {
-            fail(c, g, p, "missing");
-        }
         return;
     }
     const char *v = config_setting_get_string(s);
