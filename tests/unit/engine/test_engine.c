@@ -20,34 +20,10 @@
 #include "mdl_engine_data.h"
 #include "mdl_gas.h"
 
-/* ---- allocation counter (not under ASan, which owns malloc) ---- */
-#if defined(__SANITIZE_ADDRESS__)
-#define COUNT_ALLOCS 0
-#else
-#define COUNT_ALLOCS 1
-extern void *__libc_malloc(size_t);
-extern void *__libc_calloc(size_t, size_t);
-extern void *__libc_realloc(void *, size_t);
-static volatile long g_allocs;
-void *malloc(size_t n);
-void *calloc(size_t a, size_t b);
-void *realloc(void *p, size_t n);
-void *malloc(size_t n)
-{
-    g_allocs++;
-    return __libc_malloc(n);
-}
-void *calloc(size_t a, size_t b)
-{
-    g_allocs++;
-    return __libc_calloc(a, b);
-}
-void *realloc(void *p, size_t n)
-{
-    g_allocs++;
-    return __libc_realloc(p, n);
-}
-#endif
+#include "alloc_counter.h"
+
+/* Allocations are counted in the plain build only (ASan owns malloc). */
+#define COUNT_ALLOCS TEST_ALLOC_INTERPOSED
 
 static char g_root[512];
 static mdl_engine_data_t g_data;
@@ -710,11 +686,11 @@ static void test_no_alloc_after_init(void **state)
 #if COUNT_ALLOCS
     mdl_engine_out_t o;
     solve_pla(0, 0, 60.0, &o, false);
-    long before = g_allocs;
+    long before = test_alloc_count();
     for (int k = 0; k < 20; ++k) {
         assert_int_equal(solve_pla(3000.0 * (k % 4), 0.2 * (k % 5), 30.0 + 4.0 * k, &o, k % 2), 0);
     }
-    long after = g_allocs;
+    long after = test_alloc_count();
     printf("# allocations during 20 points: %ld\n", after - before);
     assert_int_equal(after - before, 0);
 #else

@@ -20,35 +20,11 @@
 #include "mdl_engine.h"
 #include "mdl_engine_data.h"
 
-#if defined(__SANITIZE_ADDRESS__)
-#define COUNT_ALLOCS 0
-#define SAN_BUILD    1
-#else
-#define COUNT_ALLOCS 1
-#define SAN_BUILD    0
-extern void *__libc_malloc(size_t);
-extern void *__libc_calloc(size_t, size_t);
-extern void *__libc_realloc(void *, size_t);
-static volatile long g_allocs;
-void *malloc(size_t n);
-void *calloc(size_t a, size_t b);
-void *realloc(void *p, size_t n);
-void *malloc(size_t n)
-{
-    g_allocs++;
-    return __libc_malloc(n);
-}
-void *calloc(size_t a, size_t b)
-{
-    g_allocs++;
-    return __libc_calloc(a, b);
-}
-void *realloc(void *p, size_t n)
-{
-    g_allocs++;
-    return __libc_realloc(p, n);
-}
-#endif
+#include "alloc_counter.h"
+
+/* Allocations are counted in the plain build only (ASan owns malloc). */
+#define COUNT_ALLOCS TEST_ALLOC_INTERPOSED
+#define SAN_BUILD    (!TEST_ALLOC_INTERPOSED)
 
 static mdl_engine_data_t g_data;
 static mdl_engine_t g_eng;
@@ -334,15 +310,15 @@ static void test_no_alloc_per_step(void **state)
     pla_in(&in, 0.0, 0.0, g_data.sched.pla_idle_deg);
     assert_int_equal(mdl_engine_trans_init(&g_eng, &in, 1.0 / 70, &ti, &to, &st), 0);
 #if COUNT_ALLOCS
-    long a0 = g_allocs;
+    long a0 = test_alloc_count();
 #endif
     for (int k = 1; k <= 70 * 6; ++k) {
         manoeuvre(&s, k / 70.0, &ti);
         mdl_engine_trans_step(&g_eng, &ti, 1.0 / 70, &to, &st);
     }
 #if COUNT_ALLOCS
-    print_message("allocations during 420 transient steps: %ld\n", g_allocs - a0);
-    assert_int_equal(g_allocs - a0, 0);
+    print_message("allocations during 420 transient steps: %ld\n", test_alloc_count() - a0);
+    assert_int_equal(test_alloc_count() - a0, 0);
 #else
     skip();
 #endif
