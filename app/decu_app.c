@@ -102,10 +102,7 @@ static void send_exec_stats(decu_app_t *app)
     s.overruns = (app->exec.overruns > 4095u) ? (uint16_t)4095u : (uint16_t)app->exec.overruns;
     send_protected(app, PSSM_CAN_ENGINE_IO_DECU_ROW_DECU_EXEC_STATS, buf,
                    pssm_can_decu_exec_stats_pack(buf, &s, sizeof buf));
-    app->window.min_ns = UINT64_MAX;
-    app->window.max_ns = 0u;
-    app->window.sum_ns = 0u;
-    app->window.n = 0u;
+    decu_timing_reset(&app->window);
     app->window_jitter_max_ns = 0u;
 }
 
@@ -343,7 +340,7 @@ decu_app_status_t decu_app_init(decu_app_t *app, const decu_config_t *cfg)
 {
     memset(app, 0, sizeof *app);
     app->cfg = *cfg;
-    app->window.min_ns = UINT64_MAX;
+    decu_timing_reset(&app->window);
     decu_log_set_level(cfg->log_level);
 
     if ((strlen(cfg->engine_if) == 0u) || (cfg->engine_id < 1u) || (cfg->engine_id > 2u)) {
@@ -419,14 +416,7 @@ static void account_frame(decu_app_t *app, uint64_t exec_ns, uint64_t lateness_n
 {
     const uint64_t exec_us = exec_ns / 1000u;
     app->last_exec_us = (exec_us > 0xFFFFFFFFu) ? 0xFFFFFFFFu : (uint32_t)exec_us;
-    if (exec_ns < app->window.min_ns) {
-        app->window.min_ns = exec_ns;
-    }
-    if (exec_ns > app->window.max_ns) {
-        app->window.max_ns = exec_ns;
-    }
-    app->window.sum_ns += exec_ns;
-    app->window.n++;
+    decu_timing_add(&app->window, exec_ns);
     if (lateness_ns > app->window_jitter_max_ns) {
         app->window_jitter_max_ns = lateness_ns;
     }

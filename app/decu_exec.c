@@ -10,7 +10,7 @@ const uint64_t decu_exec_jitter_bounds_ns[DECU_JITTER_BUCKETS] = {
     10000u, 20000u, 50000u, 100000u, 200000u, 500000u, 1000000u, 2000000u, 5000000u, UINT64_MAX,
 };
 
-static void timing_reset(decu_timing_t *t)
+void decu_timing_reset(decu_timing_t *t)
 {
     t->min_ns = UINT64_MAX;
     t->max_ns = 0u;
@@ -18,7 +18,7 @@ static void timing_reset(decu_timing_t *t)
     t->n = 0u;
 }
 
-static void timing_add(decu_timing_t *t, uint64_t ns)
+void decu_timing_add(decu_timing_t *t, uint64_t ns)
 {
     if (ns < t->min_ns) {
         t->min_ns = ns;
@@ -78,9 +78,9 @@ decu_exec_status_t decu_exec_init(decu_exec_t *ex, const decu_task_def_t *tasks,
     ex->tasks = tasks;
     ex->n_tasks = n_tasks;
     for (uint32_t i = 0u; i < DECU_MAX_TASKS; i++) {
-        timing_reset(&ex->task_time[i]);
+        decu_timing_reset(&ex->task_time[i]);
     }
-    timing_reset(&ex->frame_time);
+    decu_timing_reset(&ex->frame_time);
     for (uint32_t i = 0u; i < DECU_JITTER_BUCKETS; i++) {
         ex->jitter_hist[i] = 0u;
     }
@@ -110,11 +110,11 @@ uint64_t decu_exec_run_frame(decu_exec_t *ex, uint64_t k, void *ctx)
         if ((k % t->rate_div) == t->phase) {
             const uint64_t s = hal_time_mono_ns();
             t->fn(ctx, k);
-            timing_add(&ex->task_time[i], hal_time_mono_ns() - s);
+            decu_timing_add(&ex->task_time[i], hal_time_mono_ns() - s);
         }
     }
     const uint64_t dt = hal_time_mono_ns() - f0;
-    timing_add(&ex->frame_time, dt);
+    decu_timing_add(&ex->frame_time, dt);
     ex->frames_run++;
     ex->last_frame_k = k;
     ex->any_frame = true;

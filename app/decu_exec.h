@@ -78,6 +78,9 @@ void decu_exec_note_release(decu_exec_t *ex, uint64_t lateness_ns);
 void decu_exec_note_overrun(decu_exec_t *ex);
 void decu_exec_note_skipped(decu_exec_t *ex, uint64_t n_frames);
 
+/* Empty a timing record / add one sample (ns). */
+void decu_timing_reset(decu_timing_t *t);
+void decu_timing_add(decu_timing_t *t, uint64_t ns);
 /* Mean of a timing record in ns (0 when empty). */
 uint64_t decu_timing_mean_ns(const decu_timing_t *t);
 

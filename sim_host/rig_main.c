@@ -126,11 +126,10 @@ static int send_frame_inputs(rig_engine_t *e, uint64_t k)
                     NULL, 0u);
 }
 
-static double expected_mfmu_ma(const rig_engine_t *e, uint64_t k)
+static double expected_mfmu_ma(const rig_engine_t *e)
 {
     /* 70 Hz law on even frames; the odd frame holds the even frame's value. */
     const double n2 = e->n2_sent_rpm[0];
-    (void)k;
     double ma = RIG_DECU_K_MA_PER_RPM * (RIG_DECU_N2_REF_RPM - n2);
     if (ma > RIG_DECU_TM_MAX_MA) {
         ma = RIG_DECU_TM_MAX_MA;
@@ -184,7 +183,7 @@ static void handle_rx(rig_t *rig, rig_engine_t *e, const hal_can_frame_t *f, uin
         e->last_mfmu_ma = pssm_can_decu_tm_currents_mfmu_ma_decode(m.mfmu_ma);
         if (rig->check_content) {
             const double got = e->last_mfmu_ma;
-            const double want = expected_mfmu_ma(e, k);
+            const double want = expected_mfmu_ma(e);
             /* The DECU computes in float: allow one LSB of the signal. */
             if (fabs(got - want) > 0.0101) {
                 if (e->tm_mismatch < 5u) {
