@@ -16,8 +16,60 @@ double mdl_compressor_kernel(const mdl_station_t *in, double pr, double eff, int
     double h_is = mdl_gas_h(t_is, far);
     /* pr < 1 (a compressor deep in choke while windmilling): the blading
      * expands the flow like a turbine and the efficiency multiplies */
-    double h_out = pr >= 1.0 ? h_in + (h_is - h_in) / eff : h_in + (h_is - h_in) * eff;
-    double t_out = mdl_gas_t_from_h(h_out, far, t_is);
+    double dh = pr >= 1.0 ? (h_is - h_in) / eff : (h_is - h_in) * eff;
+    return mdl_compressor_kernel_dh(in, pr, dh, n_bleeds, bl, out, bleed_out);
+}
+
+/* Off-map continuation (docs/engine.md, "Sub-idle: torque-finite compressor
+ * branch").  Reference point on the map (lowest speed line, or the speed
+ * line's choke end): pressure ratio pr_ref, efficiency eff_ref; k = speed /
+ * reference speed, nu = corrected flow / reference corrected flow.  Euler's
+ * work equation for a blade row of fixed flow angles, dh = a U^2 - b U c_x,
+ * written relative to the reference point (zero work at c_x/U = (1 + 1/A)
+ * times the reference flow coefficient):
+ *     dh   = dh_ref (k^2 (1 + A) - A k nu)
+ *     loss = loss_ref (k^2 + nu^2) / 2      (profile loss ~ relative velocity^2)
+ *            + k^2 (choke loss beyond the R-line range, see below)
+ *     dh_is = dh - loss  ->  pr from the entropy function.
+ * At k = nu = 1 it is the reference point; dh / k stays finite as k -> 0, so
+ * the torque W dh / w is finite at zero speed; a locked rotor (k = 0) is a
+ * flow resistance (pr < 1) and beyond zero work the blading turbines. */
+#define OFFMAP_A 1.43 /* zero work at 1.7 x the reference flow coefficient (assumption) */
+
+double mdl_compressor_offmap(const mdl_station_t *in, double pr_ref, double eff_ref,
+                             double pr_choke, double k, double nu, double *dh_jpkg)
+{
+    double far = in->far, t = in->tt_k;
+    double h_in = mdl_gas_h(t, far);
+    double pr0 = pr_ref > 1.0001 ? pr_ref : 1.0001;
+    double e0 = eff_ref > 0.2 ? (eff_ref < 1.0 ? eff_ref : 1.0) : 0.2;
+    double dhis_ref = mdl_gas_h(mdl_gas_t_isentropic(t, pr0, far), far) - h_in;
+    double dh_ref = dhis_ref / e0;
+    double dh = dh_ref * (k * k * (1.0 + OFFMAP_A) - OFFMAP_A * k * nu);
+    double loss = (dh_ref - dhis_ref) * 0.5 * (k * k + nu * nu);
+    if (pr_choke < pr0) {
+        /* beyond the choke end of the R-line range the speed line is vertical:
+         * the pressure ratio falls along the R-line at nearly constant flow;
+         * the extra (shock) loss follows the map's linear extrapolation
+         * pr_choke, scaled like a blade-speed loss (k^2) */
+        double cp0 = mdl_gas_cp(t, far), rg = mdl_gas_r(far), ex = rg / cp0;
+        double pc = pr_choke > 0.3 ? pr_choke : 0.3;
+        loss += k * k * cp0 * t * (pow(pr0, ex) - pow(pc, ex));
+    }
+    double cp = mdl_gas_cp(t, far);
+    double t_is = mdl_gas_t_from_h(h_in + dh - loss, far, t + (dh - loss) / cp);
+    *dh_jpkg = dh;
+    return exp((mdl_gas_phi(t_is, far) - mdl_gas_phi(t, far)) / mdl_gas_r(far));
+}
+
+double mdl_compressor_kernel_dh(const mdl_station_t *in, double pr, double dh, int n_bleeds,
+                                const mdl_bleed_def_t *bl, mdl_station_t *out,
+                                mdl_station_t bleed_out[MDL_BLEED_NDEST])
+{
+    double far = in->far;
+    double h_in = mdl_gas_h(in->tt_k, far);
+    double h_out = h_in + dh;
+    double t_out = mdl_gas_t_from_h(h_out, far, in->tt_k + dh / 1005.0);
     double w_b[MDL_BLEED_NDEST] = {0}, wh_b[MDL_BLEED_NDEST] = {0}, wp_b[MDL_BLEED_NDEST] = {0};
     double w_off = 0.0, pw = in->w_kgps * (h_out - h_in);
     for (int i = 0; i < n_bleeds; ++i) {

@@ -15,6 +15,8 @@ void mdl_map_lookup(const mdl_map_t *m, double speed, double beta, double *wc, d
 /* compressor: surge-line point (beta_stall) at a map speed */
 void mdl_map_surge(const mdl_map_t *m, double speed, double *wc, double *pr);
 double mdl_map_beta_min(const mdl_map_t *m);
+/* compressor corrected flow reaches zero this far below the lowest R-line */
+#define MDL_MAP_RLINE_STALL 1.0
 double mdl_map_beta_max(const mdl_map_t *m);
 
 /* ---- atmosphere and free stream (mdl_atmos.c) ---- */
@@ -23,6 +25,10 @@ void mdl_freestream(double t_k, double p_pa, double mach, double *tt_k, double *
 
 /* ---- inlet (mdl_inlet.c): Pt2/Pt0 ---- */
 double mdl_inlet_recovery(const mdl_engine_data_t *d, double mach);
+/* Pt2 with the recovery loss fading at very small intake flow */
+double mdl_inlet_pt2(const mdl_engine_t *e, double w2_kgps);
+/* mixer loss (fraction of Pt) fading at very small corrected flow */
+double mdl_mixer_loss(const mdl_engine_t *e, const mdl_station_t *core, const mdl_station_t *byp);
 
 /* ---- compressor thermodynamics (mdl_compressor.c), used by fan and HPC ---- */
 typedef struct {
@@ -35,6 +41,20 @@ double mdl_compressor_kernel(const mdl_station_t *in, double pr, double eff, int
                              const mdl_bleed_def_t *bl, mdl_station_t *out,
                              mdl_station_t bleed_out[MDL_BLEED_NDEST]);
 
+/* the same with the enthalpy rise dh (J/kg) given instead of an efficiency */
+double mdl_compressor_kernel_dh(const mdl_station_t *in, double pr, double dh, int n_bleeds,
+                                const mdl_bleed_def_t *bl, mdl_station_t *out,
+                                mdl_station_t bleed_out[MDL_BLEED_NDEST]);
+/* off-map (low-speed / beyond-choke) continuation from a reference map point:
+ * returns the pressure ratio, *dh_jpkg the enthalpy rise (mdl_compressor.c) */
+double mdl_compressor_offmap(const mdl_station_t *in, double pr_ref, double eff_ref,
+                             double pr_choke, double k, double nu, double *dh_jpkg);
+/* reference point of the off-map continuation: 1 when (speed, beta) is off
+ * the tabulated map (below the lowest speed line or beyond the R-line range),
+ * with the reference speed and beta (mdl_map.c) */
+int mdl_map_offmap_ref(const mdl_map_t *m, double speed, double beta, double *speed_ref,
+                       double *beta_ref);
+
 /* lowest compressor pressure ratio: below 1 the blading turbines (windmill) */
 #define MDL_COMP_PR_MIN 0.5
 
@@ -45,6 +65,9 @@ typedef struct {
 } mdl_fan_res_t;
 void mdl_fan_eval(const mdl_engine_t *e, const mdl_station_t *in, double n1_rel, double rline,
                   double bpr, double vigv_deg, mdl_fan_res_t *r);
+
+/* actual bypass flow of a (possibly negative, virtual) bypass unknown */
+double mdl_bypass_flow_w(double w_virtual_kgps);
 
 /* ---- bypass duct (mdl_duct.c) ---- */
 void mdl_duct_kernel(const mdl_station_t *in, double dp_rel, mdl_station_t *out);
@@ -107,10 +130,13 @@ double mdl_afterbody_drag(const mdl_engine_data_t *d, double mach, double q_pa, 
 double mdl_spool_drag_w(double p_des_w, double bearing_frac, double n_rel);
 /* air-turbine starter torque at the HP shaft (N m), >= 0 (over-running clutch) */
 double mdl_spool_starter_nm(const mdl_engine_data_t *d, double cmd, double factor, double n2_pct);
-/* transient shaft terms added to the net power (drag is in the net power,
- * steady state included): starter - J w dw/dt, implicit Euler over trans.dt_s */
-double mdl_spool_hp_extra_w(mdl_engine_t *e, double n2_rel);
-double mdl_spool_lp_extra_w(mdl_engine_t *e, double n1_rel);
+/* transient shaft rows in torque form: (net torque - J dw/dt) / design torque */
+double mdl_spool_hp_residual(mdl_engine_t *e, double n2_rel, double net_w);
+double mdl_spool_lp_residual(mdl_engine_t *e, double n1_rel, double net_w);
+/* share of the demanded power offtake the HP spool carries at n2_rel */
+double mdl_spool_offtake_frac(double n2_rel);
+/* solver floor of the spool speeds (fraction of design): "rest" */
+#define MDL_N_REST_REL 1e-4
 
 /* ---- heat soakage (mdl_soak.c) ---- */
 /* heat flow gas -> metal of component k from gas stream g (0 when off) */

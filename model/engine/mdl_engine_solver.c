@@ -220,7 +220,7 @@ static double fan_vigv(const mdl_engine_t *e, double n1_rel)
 /* ----- blocks ----- */
 static void blk_fan(mdl_engine_t *e, const double *x, double *r, mdl_engine_out_t *o)
 {
-    mdl_station_t in = {x[X_W2], e->tt2_k, e->pt2_pa, 0.0};
+    mdl_station_t in = {x[X_W2], e->tt2_k, mdl_inlet_pt2(e, x[X_W2]), 0.0};
     mdl_fan_res_t f;
     double vigv = fan_vigv(e, x[X_N1]);
     mdl_fan_eval(e, &in, x[X_N1], x[X_RF], x[X_BPR], vigv, &f);
@@ -309,15 +309,17 @@ static void blk_hpt(mdl_engine_t *e, const double *x, double *r, mdl_engine_out_
     mdl_turb_res_t t;
     mdl_turbine_eval(e, true, &in, &c1, &c2, x[X_N2], x[X_BH], &t);
     r[R_HPT_FLOW] = (t.wmap_kgps - t.rotor_in.w_kgps) / e->size.st_des[MDL_ST_41].w_kgps;
-    double hp_net = t.pw_w * e->data.eta_mech_hp - x[X_PWHPC] - e->in.pw_offtake_w -
+    double hp_net = t.pw_w * e->data.eta_mech_hp - x[X_PWHPC] -
+                    e->in.pw_offtake_w * mdl_spool_offtake_frac(x[X_N2]) -
                     mdl_spool_drag_w(e->data.drag_hp_w, e->data.drag_bearing_frac, x[X_N2]);
     /* steady scheme: power balance; fixed-speed scheme: N2 given, the
-     * imbalance is an output; transient scheme: implicit Euler on the spool,
-     * J w (w - w_old) / dt = net power (drag included) + starter */
+     * imbalance is an output; transient scheme: implicit Euler on the spool in
+     * torque form, J (w - w_old) / dt = net torque (drag included) + starter
+     * (mdl_spool.c: finite at zero speed) */
     if (e->fixed_speeds) {
         r[R_HP_SHAFT] = x[X_N2] - e->n2_fixed_rel;
     } else if (e->trans.active) {
-        r[R_HP_SHAFT] = (hp_net + mdl_spool_hp_extra_w(e, x[X_N2])) / e->size.pw_hpc_des_w;
+        r[R_HP_SHAFT] = mdl_spool_hp_residual(e, x[X_N2], hp_net);
     } else {
         r[R_HP_SHAFT] = hp_net / e->size.pw_hpc_des_w;
     }
@@ -350,7 +352,7 @@ static void blk_lpt(mdl_engine_t *e, const double *x, double *r, mdl_engine_out_
     if (e->fixed_speeds) {
         r[R_LP_SHAFT] = x[X_N1] - e->n1_fixed_rel;
     } else if (e->trans.active) {
-        r[R_LP_SHAFT] = (lp_net + mdl_spool_lp_extra_w(e, x[X_N1])) / e->size.pw_fan_des_w;
+        r[R_LP_SHAFT] = mdl_spool_lp_residual(e, x[X_N1], lp_net);
     } else {
         r[R_LP_SHAFT] = lp_net / e->size.pw_fan_des_w;
     }
@@ -372,7 +374,8 @@ static void blk_mix(mdl_engine_t *e, const double *x, double *r, mdl_engine_out_
 {
     mdl_station_t c = xst(x, T_5), b = xst(x, T_16), m;
     double psc, psb;
-    mdl_mixer_kernel(&c, &b, e->size.a5_m2, e->size.a16_m2, e->data.dp_mixer, &m, &psc, &psb);
+    mdl_mixer_kernel(&c, &b, e->size.a5_m2, e->size.a16_m2, mdl_mixer_loss(e, &c, &b), &m, &psc,
+                     &psb);
     r[R_MIX_PS] = (psc - psb) / e->size.st_des[MDL_ST_5].pt_pa;
     rst(e, r, R_ST6, &m, x, T_6);
     (void)o;
@@ -718,7 +721,7 @@ static void set_bounds(mdl_engine_t *e, struct mdl_solver *s)
         s->maxstep[i] = 0.5;
         switch (mdl_solver_kind(i)) {
         case K_W:
-            s->lo[i] = 0.0;
+            s->lo[i] = 1e-5; /* a trickle: divisions by the flow stay finite */
             break;
         case K_T:
             s->lo[i] = 150.0;
@@ -738,20 +741,21 @@ static void set_bounds(mdl_engine_t *e, struct mdl_solver *s)
             break;
         }
     }
-    s->lo[X_N1] = s->lo[X_N2] = 0.005;
+    s->lo[X_N1] = s->lo[X_N2] = MDL_N_REST_REL; /* torque-form spools: down to rest */
     s->hi[X_N1] = s->hi[X_N2] = 1.5;
     s->maxstep[X_N1] = s->maxstep[X_N2] = 0.08;
-    s->lo[X_BPR] = 0.01;
+    s->lo[X_BPR] = -0.5; /* below 0: bypass closed, virtual flow (mdl_fan.c) */
+    s->lo[XST(T_13, 0)] = s->lo[XST(T_16, 0)] = -0.5 * d->des_w2_kgps;
     s->hi[X_BPR] = 20.0;
     s->maxstep[X_BPR] = 0.2;
-    s->lo[X_RF] = mdl_map_beta_min(&d->map_fan) - 0.6;
-    s->hi[X_RF] = mdl_map_beta_max(&d->map_fan) + 2.0; /* choke side: windmilling */
-    s->lo[X_RH] = mdl_map_beta_min(&d->map_hpc) - 0.6;
+    s->lo[X_RF] = mdl_map_beta_min(&d->map_fan) - MDL_MAP_RLINE_STALL; /* zero flow */
+    s->hi[X_RF] = mdl_map_beta_max(&d->map_fan) + 2.0;                 /* choke side: windmilling */
+    s->lo[X_RH] = mdl_map_beta_min(&d->map_hpc) - MDL_MAP_RLINE_STALL;
     s->hi[X_RH] = mdl_map_beta_max(&d->map_hpc) + 2.0;
     s->maxstep[X_RF] = s->maxstep[X_RH] = 0.3;
-    s->lo[X_BH] = 1.0 + 0.005 / e->size.sc_hpt.s_pr;
+    s->lo[X_BH] = 1.0 + 1e-5 / e->size.sc_hpt.s_pr;
     s->hi[X_BH] = mdl_map_beta_max(&d->map_hpt) * 1.5;
-    s->lo[X_BL] = 1.0 + 0.005 / e->size.sc_lpt.s_pr;
+    s->lo[X_BL] = 1.0 + 1e-5 / e->size.sc_lpt.s_pr;
     s->hi[X_BL] = mdl_map_beta_max(&d->map_lpt) * 1.5;
     s->maxstep[X_BH] = s->maxstep[X_BL] = 0.6;
     s->lo[X_WF] = 0.0;

@@ -28,8 +28,46 @@ void mdl_fan_eval(const mdl_engine_t *e, const mdl_station_t *in, double n1_rel,
     r->nc_map = spd;
     r->wc_kgps = sc->s_wc * wc;
     r->wmap_kgps = r->wc_kgps * (in->pt_pa / 101325.0) / sqrt(in->tt_k / 288.15);
-    r->pr_byp = 1.0 + sc->s_pr * (pr - 1.0);
     double pr_surge = 1.0 + sc->s_pr * (prs - 1.0);
+    mdl_station_t c = *in, b = *in;
+    c.w_kgps = in->w_kgps / (1.0 + bpr);
+    b.w_kgps = in->w_kgps * bpr / (1.0 + bpr);
+    double wb_virtual = b.w_kgps;
+    if (bpr < 0.0) {
+        /* virtual flow W2 BPR - 0.1 W2_des BPR^2: C1 at 0, not shrinking with W2 */
+        wb_virtual = in->w_kgps * bpr - 0.1 * d->des_w2_kgps * bpr * bpr;
+        /* BPR < 0: the core would draw more than the fan delivers (sub-idle
+         * run-down, decelerating HP spool): the bypass closes like a check
+         * valve (mdl_bypass_flow_w); the unknown stays as a virtual flow that
+         * raises the bypass static pressure at the mixer */
+        b.w_kgps = mdl_bypass_flow_w(wb_virtual);
+        c.w_kgps = in->w_kgps - b.w_kgps;
+    }
+    double s_ref, b_ref;
+    if (mdl_map_offmap_ref(&d->map_fan, spd, rline, &s_ref, &b_ref)) {
+        /* off the tabulated map (sub-idle, windmilling): torque-finite work
+         * branch from the reference point (mdl_compressor_offmap) */
+        double wr, prr, er, prx;
+        mdl_map_lookup(&d->map_fan, s_ref, b_ref, &wr, &prr, &er);
+        mdl_map_lookup(&d->map_fan, s_ref, rline > b_ref ? rline : b_ref, NULL, &prx, NULL);
+        double k = spd > 0.0 ? spd / s_ref : 0.0, nu = wc / (wr * kw);
+        double pb = 1.0 + sc->s_pr * ((1.0 + (prr - 1.0) * kp) - 1.0);
+        double eb = sc->s_eff * (er - d->vigv_deff_per_deg2 * dv * dv);
+        double pc = 1.0 + e->size.fan_core_kpr * (pb - 1.0), ec = e->size.fan_core_keff * eb;
+        double xb = 1.0 + sc->s_pr * ((1.0 + (prx - 1.0) * kp) - 1.0);
+        double xc = 1.0 + e->size.fan_core_kpr * (xb - 1.0);
+        double dhb, dhc;
+        r->pr_byp = mdl_compressor_offmap(&b, pb, eb, xb, k, nu, &dhb);
+        r->pr_core = mdl_compressor_offmap(&c, pc, ec, xc, k, nu, &dhc);
+        r->eff_byp = eb;
+        r->eff_core = ec;
+        r->sm_pct = 100.0 * ((pr_surge / r->pr_byp) * (wc / wcs) - 1.0);
+        r->pw_w = mdl_compressor_kernel_dh(&c, r->pr_core, dhc, 0, NULL, &r->core, NULL);
+        r->pw_w += mdl_compressor_kernel_dh(&b, r->pr_byp, dhb, 0, NULL, &r->byp, NULL);
+        r->byp.w_kgps = wb_virtual;
+        return;
+    }
+    r->pr_byp = 1.0 + sc->s_pr * (pr - 1.0);
     r->eff_byp = sc->s_eff * eff;
     if (r->eff_byp < 0.2) {
         r->eff_byp = 0.2;
@@ -43,9 +81,15 @@ void mdl_fan_eval(const mdl_engine_t *e, const mdl_station_t *in, double n1_rel,
         r->pr_core = MDL_COMP_PR_MIN;
     }
     r->sm_pct = 100.0 * ((pr_surge / r->pr_byp) * (wc / wcs) - 1.0);
-    mdl_station_t c = *in, b = *in;
-    c.w_kgps = in->w_kgps / (1.0 + bpr);
-    b.w_kgps = in->w_kgps * bpr / (1.0 + bpr);
     r->pw_w = mdl_compressor_kernel(&c, r->pr_core, r->eff_core, 0, NULL, &r->core, NULL);
     r->pw_w += mdl_compressor_kernel(&b, r->pr_byp, r->eff_byp, 0, NULL, &r->byp, NULL);
+    r->byp.w_kgps = wb_virtual;
+}
+
+double mdl_bypass_flow_w(double w_virtual_kgps)
+{
+    /* w for w >= 0; below, d w / (d - w) (C1 at 0, never below -d): at most
+     * a trickle of reverse flow, so no spurious recirculation loop */
+    const double d = 0.01;
+    return w_virtual_kgps >= 0.0 ? w_virtual_kgps : d * w_virtual_kgps / (d - w_virtual_kgps);
 }

@@ -19,15 +19,28 @@ void mdl_hpc_eval(const mdl_engine_t *e, const mdl_station_t *in, double n2_rel,
         r->wc_kgps *= 1.0 + e->trans.in.malf.hpc_flow_delta + e->trans.surge_dw;
     }
     r->wmap_kgps = r->wc_kgps * (in->pt_pa / 101325.0) / sqrt(in->tt_k / 288.15);
+    double pr_surge = 1.0 + sc->s_pr * (prs - 1.0);
+    double deff = e->trans.active ? e->trans.in.malf.hpc_eff_delta + e->trans.surge_deff : 0.0;
+    double s_ref, b_ref;
+    if (mdl_map_offmap_ref(&d->map_hpc, spd, rline, &s_ref, &b_ref)) {
+        /* off the tabulated map: torque-finite work branch (mdl_compressor_offmap) */
+        double wr, prr, er, prx, dh;
+        mdl_map_lookup(&d->map_hpc, s_ref, b_ref, &wr, &prr, &er);
+        mdl_map_lookup(&d->map_hpc, s_ref, rline > b_ref ? rline : b_ref, NULL, &prx, NULL);
+        double k = spd > 0.0 ? spd / s_ref : 0.0, nu = wc / wr;
+        r->eff = sc->s_eff * er + deff;
+        r->pr = mdl_compressor_offmap(in, 1.0 + sc->s_pr * (prr - 1.0), r->eff,
+                                      1.0 + sc->s_pr * (prx - 1.0), k, nu, &dh);
+        r->sm_pct = 100.0 * ((pr_surge / r->pr) * (wc / wcs) - 1.0);
+        r->pw_w =
+            mdl_compressor_kernel_dh(in, r->pr, dh, d->n_bleeds, d->bleeds, &r->out, r->bleed);
+        return;
+    }
     r->pr = 1.0 + sc->s_pr * (pr - 1.0);
     if (r->pr < MDL_COMP_PR_MIN) {
         r->pr = MDL_COMP_PR_MIN;
     }
-    double pr_surge = 1.0 + sc->s_pr * (prs - 1.0);
-    r->eff = sc->s_eff * eff;
-    if (e->trans.active) {
-        r->eff += e->trans.in.malf.hpc_eff_delta + e->trans.surge_deff;
-    }
+    r->eff = sc->s_eff * eff + deff;
     if (r->eff < 0.2) {
         r->eff = 0.2;
     }

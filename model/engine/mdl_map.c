@@ -17,21 +17,20 @@ static int seg(const double *x, int n, double v)
 static void lookup_grid(const mdl_map_t *m, double speed, double beta, double *wc, double *pr,
                         double *eff);
 
-/* Below the lowest tabulated speed line a compressor map is continued down to
- * zero speed (docs/engine.md, sub-idle), in the spirit of the zero-speed-line
- * extrapolation of Gaudet & Gauthier (ASME GT2007-27193):
- *  - rotating part from the lowest line by the similarity laws on the same
- *    R-line: corrected flow ~ N, pressure rise (PR - 1) ~ N^2, efficiency
- *    falling to half its edge value at zero speed;
- *  - a locked-rotor (zero-speed) line: the stationary blading is a flow
- *    resistance, PR_Z = 1 - z_p s and Wc_Z = z_w Wc_L(beta_max) sqrt(s), with
- *    s = 0..1 along the R-line from the solver's lower R-line bound to the upper;
- *  - blended with weight k = N / N_lowest: Wc = k Wc_rot + (1 - k) Wc_Z,
- *    PR = PR_rot - (1 - k)^2 (1 - PR_Z).
- * Where PR < 1 the blading expands the flow (windmilling); its efficiency is
- * multiplied by k so the power goes to zero with the speed (finite torque). */
-#define ZS_W 0.5 /* locked-rotor flow at full loss, fraction of the lowest line's choke flow */
-#define ZS_P 0.6 /* locked-rotor pressure loss at the upper R-line bound */
+/* Below the lowest tabulated speed line the compressor flow is continued
+ * down to zero speed (docs/engine.md, sub-idle), after the zero-speed-line
+ * idea of Gaudet & Gauthier (ASME GT2007-27193): the similarity law on the
+ * same R-line (corrected flow ~ N) blended with weight k = N / N_lowest with a
+ * locked-rotor line (the stationary blading passes flow as a resistance):
+ *     Wc = k Wc_L(beta) + (1 - k) Wc_Z(beta),
+ *     Wc_Z = ZS_W Wc_L(beta_max) s,  s = 0..1 along the solver's R-line range
+ * (linear: the locked rotor's pressure loss ~ flow^2 comes from the loss term
+ * of the work branch, so the R-line only has to order the flows).
+ * Pressure ratio and efficiency returned here are the similarity values
+ * (PR - 1 ~ N^2, efficiency of the lowest line); the fan and HPC replace them
+ * by the torque-finite work branch (mdl_compressor_offmap) wherever
+ * mdl_map_offmap_ref() says the point is off the tabulated map. */
+#define ZS_W 0.5 /* locked-rotor flow at full R-line, fraction of the lowest line's choke flow */
 
 void mdl_map_lookup(const mdl_map_t *m, double speed, double beta, double *wc, double *pr,
                     double *eff)
@@ -44,35 +43,50 @@ void mdl_map_lookup(const mdl_map_t *m, double speed, double beta, double *wc, d
     double w0, p0, e0, wch;
     lookup_grid(m, m->speed[0], beta, &w0, &p0, &e0);
     lookup_grid(m, m->speed[0], m->beta[m->n_beta - 1], &wch, NULL, NULL);
-    double b_lo = m->beta[0] - 0.6, b_hi = m->beta[m->n_beta - 1] + 2.0;
+    double b_lo = m->beta[0] - MDL_MAP_RLINE_STALL, b_hi = m->beta[m->n_beta - 1] + 2.0;
     double sz = (beta - b_lo) / (b_hi - b_lo);
     sz = sz < 0.0 ? 0.0 : (sz > 1.0 ? 1.0 : sz);
-    double wz = ZS_W * wch * sqrt(sz), pz = 1.0 - ZS_P * sz;
-    double p = 1.0 + k * k * (p0 - 1.0) - (1.0 - k) * (1.0 - k) * (1.0 - pz);
     if (wc) {
-        *wc = k * w0 + (1.0 - k) * wz;
+        *wc = k * w0 + (1.0 - k) * ZS_W * wch * sz;
     }
     if (pr) {
-        *pr = p;
+        *pr = 1.0 + k * k * (p0 - 1.0);
     }
     if (eff) {
-        double ef = e0 * (1.0 - 0.5 * (1.0 - k) * (1.0 - k));
-        *eff = p < 1.0 ? ef * (k > 0.05 ? k : 0.05) : ef;
+        *eff = e0;
     }
+}
+
+int mdl_map_offmap_ref(const mdl_map_t *m, double speed, double beta, double *speed_ref,
+                       double *beta_ref)
+{
+    double bmin = m->beta[0], bmax = m->beta[m->n_beta - 1];
+    *speed_ref = speed > m->speed[0] ? speed : m->speed[0];
+    *beta_ref = beta < bmin ? bmin : (beta > bmax ? bmax : beta);
+    return speed < m->speed[0] || beta > bmax || beta < bmin;
 }
 
 static void lookup_grid(const mdl_map_t *m, double speed, double beta, double *wc, double *pr,
                         double *eff)
 {
+    /* compressor beyond its surge-side R-line range (stalled side, sub-idle
+     * run-down): pressure ratio and efficiency held at the lowest R-line,
+     * corrected flow falling linearly to zero MDL_MAP_RLINE_STALL below it */
+    double fw = 1.0, bq = beta;
+    if (!m->is_turbine && beta < m->beta[0]) {
+        fw = 1.0 - (m->beta[0] - beta) / MDL_MAP_RLINE_STALL;
+        fw = fw > 0.0 ? fw : 0.0;
+        bq = m->beta[0];
+    }
     int i = seg(m->speed, m->n_speed, speed);
-    int j = seg(m->beta, m->n_beta, beta);
+    int j = seg(m->beta, m->n_beta, bq);
     double fs = (speed - m->speed[i]) / (m->speed[i + 1] - m->speed[i]);
-    double fb = (beta - m->beta[j]) / (m->beta[j + 1] - m->beta[j]);
+    double fb = (bq - m->beta[j]) / (m->beta[j + 1] - m->beta[j]);
     double w00 = (1 - fs) * (1 - fb), w10 = fs * (1 - fb), w01 = (1 - fs) * fb, w11 = fs * fb;
 #define BIL(t)                                                                                     \
     (w00 * (t)[i][j] + w10 * (t)[i + 1][j] + w01 * (t)[i][j + 1] + w11 * (t)[i + 1][j + 1])
     if (wc) {
-        *wc = BIL(m->wc);
+        *wc = fw * BIL(m->wc);
     }
     if (pr) {
         *pr = m->is_turbine ? beta : BIL(m->pr);

@@ -47,6 +47,17 @@ double mdl_static_pressure(const mdl_station_t *s, double a_m2, double *mach)
     double g = mdl_gas_gamma(s->tt_k, s->far), r = mdl_gas_r(s->far);
     double q = s->w_kgps * sqrt(r * s->tt_k / g) / (a_m2 * s->pt_pa);
     double qmax = qfun(g, 1.0);
+    if (q < 0.0) {
+        /* virtual reverse flow (the bypass closed while a decelerating core
+         * pumps, sub-idle, mdl_fan.c): the static pressure at the duct exit
+         * rises above its total like at a closing check valve,
+         * Ps = Pt (1 + K g/2 q^2), K = 100 (a stiff mirror image of the forward
+         * law Ps ~ Pt (1 - g/2 M^2)): continuous with a continuous slope at q = 0 */
+        if (mach) {
+            *mach = 0.0;
+        }
+        return s->pt_pa * (1.0 + 50.0 * g * q * q);
+    }
     double m = mach_from_q(g, q);
     double ps = s->pt_pa * pow(1.0 + 0.5 * (g - 1.0) * m * m, -g / (g - 1.0));
     if (q > qmax) {
@@ -68,7 +79,14 @@ void mdl_mixer_kernel(const mdl_station_t *core, const mdl_station_t *byp, doubl
     double gc = mdl_gas_gamma(core->tt_k, core->far), gb = mdl_gas_gamma(byp->tt_k, byp->far);
     double imp = psc * a_core_m2 * (1.0 + gc * mc * mc) + psb * a_byp_m2 * (1.0 + gb * mb * mb);
     mdl_station_t m;
-    mdl_mix_streams(core, byp, &m);
+    if (byp->w_kgps < 0.0) {
+        /* bypass closed (virtual negative flow, mdl_fan.c): the mixed stream
+         * is the core stream less the trickle of reverse flow */
+        m = *core;
+        m.w_kgps = core->w_kgps + mdl_bypass_flow_w(byp->w_kgps);
+    } else {
+        mdl_mix_streams(core, byp, &m);
+    }
     double a = a_core_m2 + a_byp_m2;
     double g = mdl_gas_gamma(m.tt_k, m.far), r = mdl_gas_r(m.far);
     /* G(M) = W sqrt(R Tt) / I = M sqrt(g (1 + (g-1)/2 M^2)) / (1 + g M^2) */
@@ -102,4 +120,15 @@ void mdl_mixer_kernel(const mdl_station_t *core, const mdl_station_t *byp, doubl
     *out = m;
     *ps_core_pa = psc;
     *ps_byp_pa = psb;
+}
+
+/* the mixing loss is a dynamic-head loss: below 5 % of the design corrected
+ * flow (sub-idle only) it fades as (Wc / 0.05 Wc_des)^2 */
+double mdl_mixer_loss(const mdl_engine_t *e, const mdl_station_t *core, const mdl_station_t *byp)
+{
+    double w = core->w_kgps + (byp->w_kgps > 0.0 ? byp->w_kgps : 0.0);
+    double wc = w * sqrt(core->tt_k) / core->pt_pa;
+    double f = wc / (0.05 * e->size.wc6_des);
+    f = f < 1.0 ? f * f : 1.0;
+    return e->data.dp_mixer * f;
 }

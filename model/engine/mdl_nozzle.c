@@ -68,6 +68,12 @@ void mdl_nozzle_kernel(const mdl_station_t *in, double a8_m2, double cd, double 
         if (npr < 1.0) {
             s = -sqrt(2.0 * (1.0 - npr));
         }
+        /* near NPR 1 (windmilling at Mach 0.08, rest) both branches go like
+         * sqrt|NPR - 1| with an infinite slope at zero flow: regularised by
+         * sqrt(|d| / (|d| + 1e-5)), d = NPR - 1 (linear below d ~ 1e-5,
+         * a change below 1e-4 at NPR >= 1.05) */
+        double dn = fabs(npr - 1.0);
+        s *= sqrt(dn / (dn + 1e-5));
         r->w_cap_kgps = base * s;
         r->a9_m2 = a8_m2;
         r->p9_pa = p_amb_pa;

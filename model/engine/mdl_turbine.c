@@ -53,17 +53,22 @@ void mdl_turbine_eval(const mdl_engine_t *e, bool hp, const mdl_station_t *in,
     double spd = np * sc->s_speed;
     double wp, eff;
     r->pr = 1.0 + sc->s_pr * (beta - 1.0);
-    if (r->pr < 1.0001) {
-        r->pr = 1.0001;
+    if (r->pr < 1.000001) {
+        r->pr = 1.000001;
     }
     double b0 = m->beta[0];
     if (beta < b0) {
         /* below the lowest tabulated pressure ratio: Stodola's ellipse law
-         * W ~ sqrt(1 - PR^-2) from the map edge, efficiency held at the edge,
-         * so the flow goes to zero with the pressure drop */
+         * W ~ sqrt(x), x = 1 - PR^-2, from the map edge, efficiency held at
+         * the edge, so the flow goes to zero with the pressure drop; near
+         * PR 1 it is regularised as x / sqrt(x + STODOLA_EPS) (linear, like
+         * a laminar resistance, below x ~ 1e-4) so the flow has a finite
+         * slope at zero flow (windmilling at Mach 0.08, rest) */
+        const double eps = 1e-4;
         double pr0 = 1.0 + sc->s_pr * (b0 - 1.0);
+        double x = 1.0 - 1.0 / (r->pr * r->pr), x0 = 1.0 - 1.0 / (pr0 * pr0);
         mdl_map_lookup(m, spd, b0, &wp, NULL, &eff);
-        wp *= sqrt((1.0 - 1.0 / (r->pr * r->pr)) / (1.0 - 1.0 / (pr0 * pr0)));
+        wp *= (x / sqrt(x + eps)) / (x0 / sqrt(x0 + eps));
     } else {
         mdl_map_lookup(m, spd, beta, &wp, NULL, &eff);
     }
@@ -77,9 +82,9 @@ void mdl_turbine_eval(const mdl_engine_t *e, bool hp, const mdl_station_t *in,
     r->np_map = spd;
     r->wmap_kgps = sc->s_wc * wp * (r->rotor_in.pt_pa / 101325.0) / sqrt(r->rotor_in.tt_k / 288.15);
     r->eff = sc->s_eff * eff;
-    if (r->eff < 0.05) {
+    if (r->eff < 0.05 && spd >= m->speed[0]) {
         r->eff = 0.05;
-    }
+    } /* below the lowest line eff ~ 2k - k^2 -> 0: power ~ speed, torque finite */
     mdl_station_t ri;
     mdl_turbine_kernel(in, cool_in, cool_out, r->pr, r->eff, &ri, &r->out, &r->pw_w);
 }
