@@ -2,7 +2,14 @@
  * combustion efficiency from a Lefebvre-type loading parameter
  * W / (P^1.75 exp(T/300)) (A. H. Lefebvre, Gas Turbine Combustion, theta
  * parameter), normalised at the design point:
- *     eta = 1 - (1 - eta_des) (load / load_des)^n, limited to [eta_min, 1). */
+ *     eta = 1 - (1 - eta_des) (load / load_des)^n, limited to [eta_min, 1),
+ * times a sub-idle factor on Lefebvre's theta = 1 / load (relative to design):
+ *     f = 1 - exp(-(theta / theta_des) / theta_sub)
+ * Lefebvre's efficiency-theta curve falls steeply at low theta (low pressure,
+ * low inlet temperature: poor atomisation and evaporation at light-off and
+ * during a start); theta_sub (data file burner.sub_idle_theta, default
+ * 0.0125) puts f at 0.995 at SLS idle (theta/theta_des ~ 0.065) and at
+ * 0.5-0.9 over a start from light-off (theta/theta_des ~ 0.01-0.03). */
 #include <math.h>
 
 #include "mdl_engine_comp.h"
@@ -21,6 +28,9 @@ double mdl_burner_efficiency(const mdl_engine_t *e, const mdl_station_t *in)
     double eta = 1.0 - (1.0 - d->eta_burner_des) * pow(l, d->burner_load_exp);
     if (eta < d->eta_burner_min) {
         eta = d->eta_burner_min;
+    }
+    if (d->burner_theta_sub > 0.0 && l > 0.0) {
+        eta *= 1.0 - exp(-1.0 / (l * d->burner_theta_sub));
     }
     return eta;
 }

@@ -97,6 +97,7 @@ typedef struct {
     mdl_tab1_t intake_recovery; /* aircraft intake Pt2/Pt0 share vs Mach (subsonic part) */
     double dp_bypass, dp_burner, dp_mixer, dp_rh_cold, dp_rh_hot;
     double eta_burner_des, burner_load_exp, eta_burner_min;
+    double burner_theta_sub; /* sub-idle: theta / theta_des where eta is 63 % of its steady value */
     double eta_rh_des;
     double eta_mech_hp, eta_mech_lp;
     double pw_offtake_des_w;
@@ -377,6 +378,13 @@ int mdl_engine_trans_init(mdl_engine_t *e, const mdl_engine_in_t *steady_in, dou
 int mdl_engine_trans_step(mdl_engine_t *e, const mdl_trans_in_t *in, double dt_s,
                           mdl_trans_out_t *out, mdl_solve_status_t *st);
 void mdl_trans_in_defaults(mdl_trans_in_t *in);
+/* Start the transient from the steady windmill point (fuel and HP shut-off
+ * off, flame out, starter off) at a flight condition; at Mach 0 that is rest.
+ * *tin returns the held inputs (fuel 0, shut-off closed, no offtake).
+ * 0 ok, -1 not reached (st->message says why), -2 bad input. */
+int mdl_engine_trans_init_windmill(mdl_engine_t *e, double alt_m, double mach, double disa_k,
+                                   double dt_s, mdl_trans_in_t *tin, mdl_trans_out_t *out,
+                                   mdl_solve_status_t *st);
 
 /* Inputs that reproduce the design point (handles mode). */
 void mdl_engine_design_inputs(const mdl_engine_t *e, mdl_engine_in_t *in);

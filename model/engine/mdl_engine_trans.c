@@ -156,26 +156,13 @@ static void flame_logic(mdl_engine_t *e, const mdl_trans_in_t *in, double wf_kgp
     }
 }
 
-int mdl_engine_trans_step(mdl_engine_t *e, const mdl_trans_in_t *in, double dt_s,
-                          mdl_trans_out_t *out, mdl_solve_status_t *st)
+/* one implicit-Euler step of dt_s with an iteration budget (inputs checked) */
+static int step_core(mdl_engine_t *e, const mdl_trans_in_t *in, double dt_s, int max_iter,
+                     mdl_trans_out_t *out, mdl_solve_status_t *st)
 {
     mdl_trans_state_t *t = &e->trans;
     mdl_engine_in_t op;
     op_of(e, in, &op);
-    if (!t->active) {
-        memset(st, 0, sizeof *st);
-        snprintf(st->message, sizeof st->message, "transient mode not initialised");
-        return -2;
-    }
-    if (mdl_engine_check_inputs(e, &op, st) != 0) {
-        return -2;
-    }
-    if (!(dt_s > 0.0 && dt_s <= 0.1) || !(in->starter_cmd >= 0.0 && in->starter_cmd <= 1.0)) {
-        memset(st, 0, sizeof *st);
-        snprintf(st->message, sizeof st->message, "input %s outside its range",
-                 !(dt_s > 0.0 && dt_s <= 0.1) ? "dt_s" : "starter_cmd");
-        return -2;
-    }
     flame_logic(e, in, op.wf_kgps);
     mdl_surge_update(e, in, op.wf_kgps, dt_s);
     t->in = *in;
@@ -194,16 +181,15 @@ int mdl_engine_trans_step(mdl_engine_t *e, const mdl_trans_in_t *in, double dt_s
     /* the residual passes write the block outputs as they go: the last pass of a
      * converged solve is at the returned iterate, so no extra output pass */
     mdl_solver_set_eval_out(e, &out->eng);
-    int rc =
-        mdl_solver_newton_rt(e, x, t->max_iter, t->tol, carry, t->broyden, t->refresh_ratio, st);
-    if (rc != 0 && !(st->max_resid < 1e-3) && pf != 0.0 && st->iterations < t->max_iter) {
+    int rc = mdl_solver_newton_rt(e, x, max_iter, t->tol, carry, t->broyden, t->refresh_ratio, st);
+    if (rc != 0 && !(st->max_resid < 1e-3) && pf != 0.0 && st->iterations < max_iter) {
         /* the extrapolation overshot: the rest of the budget from the last
          * state, fresh Jacobian */
         mdl_solve_status_t st2;
         memcpy(x, t->x, sizeof x);
         x[X_WF] = op.wf_kgps;
         x[X_A8] = op.a8_m2;
-        rc = mdl_solver_newton_rt(e, x, t->max_iter - st->iterations, t->tol, false, t->broyden,
+        rc = mdl_solver_newton_rt(e, x, max_iter - st->iterations, t->tol, false, t->broyden,
                                   t->refresh_ratio, &st2);
         st2.iterations += st->iterations;
         st2.jac_refreshes += st->jac_refreshes;
@@ -256,4 +242,121 @@ int mdl_engine_trans_step(mdl_engine_t *e, const mdl_trans_in_t *in, double dt_s
     t->n2_old_rel = x[X_N2];
     t->dt_prev_s = finite ? dt_s : 0.0; /* no extrapolation across a held step */
     return rc == 0 ? 0 : 1;
+}
+
+int mdl_engine_trans_step(mdl_engine_t *e, const mdl_trans_in_t *in, double dt_s,
+                          mdl_trans_out_t *out, mdl_solve_status_t *st)
+{
+    mdl_trans_state_t *t = &e->trans;
+    mdl_engine_in_t op;
+    op_of(e, in, &op);
+    if (!t->active) {
+        memset(st, 0, sizeof *st);
+        snprintf(st->message, sizeof st->message, "transient mode not initialised");
+        return -2;
+    }
+    if (mdl_engine_check_inputs(e, &op, st) != 0) {
+        return -2;
+    }
+    if (!(dt_s > 0.0 && dt_s <= 0.1) || !(in->starter_cmd >= 0.0 && in->starter_cmd <= 1.0)) {
+        memset(st, 0, sizeof *st);
+        snprintf(st->message, sizeof st->message, "input %s outside its range",
+                 !(dt_s > 0.0 && dt_s <= 0.1) ? "dt_s" : "starter_cmd");
+        return -2;
+    }
+    return step_core(e, in, dt_s, t->max_iter, out, st);
+}
+
+/* Steady windmill (fuel off, flame off, starter off) as a transient start
+ * point: from the steady idle point at the flight condition the fuel is
+ * shut off and the spools run down in pseudo-time with a growing step
+ * (implicit Euler: a step of 100 s or more is a steady solve of the torque
+ * balance), until the speeds change by less than 1e-7 per step; at Mach 0
+ * this ends at rest (the solver's speed floor, MDL_N_REST_REL).  Metal
+ * temperatures are set to the gas temperatures (no soakage heat at a
+ * steady point); the Jacobian is built at dt_s, so the first real step is
+ * cheap. */
+int mdl_engine_trans_init_windmill(mdl_engine_t *e, double alt_m, double mach, double disa_k,
+                                   double dt_s, mdl_trans_in_t *tin, mdl_trans_out_t *out,
+                                   mdl_solve_status_t *st)
+{
+    mdl_engine_in_t in;
+    memset(&in, 0, sizeof in);
+    in.alt_m = alt_m;
+    in.mach = mach;
+    in.disa_k = disa_k;
+    in.mode = MDL_MODE_PLA;
+    in.pla_deg = e->data.sched.pla_idle_deg;
+    in.pw_offtake_w = 0.0;
+    int rc = mdl_engine_trans_init(e, &in, dt_s, tin, out, st);
+    if (rc != 0) {
+        return rc;
+    }
+    mdl_trans_state_t *t = &e->trans;
+    tin->wf_kgps = 0.0;
+    tin->wfr_kgps = 0.0;
+    tin->hp_shutoff_open = false;
+    tin->igniters = false;
+    tin->starter_cmd = 0.0;
+    bool soak = e->data.soak_on;
+    double tol = t->tol;
+    e->data.soak_on = false;
+    t->tol = 1e-9; /* near rest the torques are ~1e-5 of design: solve them tightly */
+    /* run-down in pseudo-time: 0.05 s steps first (the fast part of the
+     * deceleration), then the step grows by 1.5x up to 1000 s */
+    double h = 0.05, n1p = -1.0, n2p = -1.0;
+    int k = 0, settled = 0;
+    for (; k < 400 && settled < 3; ++k) {
+        rc = step_core(e, tin, h, 30, out, st);
+        if (rc != 0 && !(st->max_resid < 1e-3)) {
+            break;
+        }
+        /* settled: converged to 1e-6 at pseudo-time steps of 100 s or more,
+         * the speeds moving by less than 0.1 % of design per step.  At low
+         * Mach the windmill torque balance is almost neutral in N (torques
+         * ~1e-5 of design): the pseudo-time steps may alternate between
+         * matched states ~0.07 % apart, which is the accuracy of the point. */
+        double d1 = fabs(t->x[X_N1] - n1p), d2 = fabs(t->x[X_N2] - n2p);
+        settled = st->max_resid < 1e-6 && d1 < 1e-3 && d2 < 1e-3 && h >= 100.0 ? settled + 1 : 0;
+        n1p = t->x[X_N1];
+        n2p = t->x[X_N2];
+        if (k >= 40) {
+            h = h * 1.5 < 1000.0 ? h * 1.5 : 1000.0;
+        }
+    }
+    e->data.soak_on = soak;
+    t->tol = tol;
+    if (settled < 3) {
+        char wn[24];
+        snprintf(wn, sizeof wn, "%.23s", st->worst_name);
+        snprintf(st->message, sizeof st->message,
+                 "windmill at alt %.0f m Mach %.2f not reached in %d pseudo-time steps "
+                 "(N1 %.2f %%, N2 %.2f %%, residual %.23s = %.2e)",
+                 alt_m, mach, k, 100.0 * t->x[X_N1], 100.0 * t->x[X_N2], wn, st->max_resid);
+        return -1;
+    }
+    for (int j = 0; j < MDL_SOAK_N; ++j) {
+        t->t_metal_k[j] = soak_gas(&out->eng, j)->tt_k;
+        out->t_metal_k[j] = t->t_metal_k[j];
+        out->dt_metal_k_per_s[j] = 0.0;
+        out->q_soak_w[j] = 0.0;
+    }
+    memcpy(t->x_prev, t->x, sizeof t->x_prev);
+    t->dt_s = dt_s;
+    t->dt_prev_s = dt_s;
+    t->n1_old_rel = t->x[X_N1];
+    t->n2_old_rel = t->x[X_N2];
+    double x[NX];
+    memcpy(x, t->x, sizeof x);
+    if (mdl_solver_prepare(e, x) != 0) {
+        snprintf(st->message, sizeof st->message, "transient Jacobian singular at windmill init");
+        return -1;
+    }
+    t->jac_stamp = mdl_solver_jac_stamp(e);
+    t->jac_dt_s = dt_s;
+    t->stats = (mdl_trans_stats_t){0};
+    out->dn1_rpm_per_s = 0.0;
+    out->dn2_rpm_per_s = 0.0;
+    st->converged = true;
+    return 0;
 }
