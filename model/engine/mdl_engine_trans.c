@@ -293,9 +293,8 @@ int mdl_engine_trans_init_windmill(mdl_engine_t *e, double alt_m, double mach, d
         return rc;
     }
     mdl_trans_state_t *t = &e->trans;
-    tin->wf_kgps = 0.0;
+    double wf0 = tin->wf_kgps;
     tin->wfr_kgps = 0.0;
-    tin->hp_shutoff_open = false;
     tin->igniters = false;
     tin->starter_cmd = 0.0;
     bool soak = e->data.soak_on;
@@ -307,9 +306,20 @@ int mdl_engine_trans_init_windmill(mdl_engine_t *e, double alt_m, double mach, d
     double h = 0.05, n1p = -1.0, n2p = -1.0;
     int k = 0, settled = 0;
     for (; k < 400 && settled < 3; ++k) {
+        /* fuel ramped out over the first second (a step cut from a high
+         * flight idle is a large jump for the matching), then shut off */
+        double f = k < 20 ? 1.0 - (k + 1) / 20.0 : 0.0;
+        tin->wf_kgps = wf0 * f;
+        tin->hp_shutoff_open = f > 0.0;
         rc = step_core(e, tin, h, 30, out, st);
         if (rc != 0 && !(st->max_resid < 1e-3)) {
-            break;
+            /* too big a pseudo-time step for the matching: shorter */
+            if (h < 1e-3) {
+                break;
+            }
+            h *= 0.25;
+            settled = 0;
+            continue;
         }
         /* settled: converged to 1e-6 at pseudo-time steps of 100 s or more,
          * the speeds moving by less than 0.1 % of design per step.  At low

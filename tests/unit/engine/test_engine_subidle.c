@@ -1,0 +1,351 @@
+/*
+ * Engine sub-idle (issue 5): windmilling vs Mach, start from the Mach 0.08
+ * windmill with starter, igniters and the stand-in start fuel schedule
+ * (sim_host/transient/start_sched.h), no light-off without igniters, hung
+ * start with a weak starter, hot start with excess fuel, run-down to windmill
+ * (in flight) and towards rest (Mach 0.08), relight from windmill in flight.
+ * Numbers are printed and written to docs/engine.md.
+ */
+#include <math.h>
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <cmocka.h>
+
+#include "mdl_engine.h"
+#include "mdl_engine_data.h"
+#include "start_sched.h"
+
+#define DT                (1.0 / 70.0)
+/* over-temperature limit of a start (TGT = T45, LP turbine entry) */
+#define TGT_START_LIMIT_K 950.0
+
+static mdl_engine_data_t g_data;
+static mdl_engine_t g_eng;
+
+static int setup(void **state)
+{
+    (void)state;
+    const char *r = getenv("PSSM_ROOT");
+    char p[600], err[512];
+    snprintf(p, sizeof p, "%s/data/engines/ej200_class.cfg", r ? r : ".");
+    if (mdl_engine_data_load(p, &g_data, err, sizeof err) != 0) {
+        fprintf(stderr, "load: %s\n", err);
+        return -1;
+    }
+    if (mdl_engine_init(&g_eng, &g_data, err, sizeof err) != 0) {
+        fprintf(stderr, "init: %s\n", err);
+        return -1;
+    }
+    return 0;
+}
+
+static int teardown(void **state)
+{
+    (void)state;
+    mdl_engine_free(&g_eng);
+    return 0;
+}
+
+static bool finite_out(const mdl_trans_out_t *o)
+{
+    return isfinite(o->eng.n1_pct) && isfinite(o->eng.n2_pct) && isfinite(o->eng.fn_n) &&
+           isfinite(o->eng.st[MDL_ST_45].tt_k) && isfinite(o->eng.p3_pa);
+}
+
+/* windmill N1, N2 rise with Mach at sea level and 6 km; Mach 0.08 SLS: N2
+ * near zero, converged, and stepping from it stays converged */
+static void test_windmill_vs_mach(void **state)
+{
+    (void)state;
+    static const double mach[] = {0.08, 0.2, 0.4, 0.6, 0.8, 1.0};
+    static const double alt[] = {0.0, 6000.0};
+    for (int a = 0; a < 2; ++a) {
+        double n1p = -1.0, n2p = -1.0;
+        for (int m = 0; m < 6; ++m) {
+            mdl_trans_in_t ti;
+            mdl_trans_out_t to;
+            mdl_solve_status_t st;
+            int rc =
+                mdl_engine_trans_init_windmill(&g_eng, alt[a], mach[m], 0.0, DT, &ti, &to, &st);
+            if (rc != 0) {
+                print_message("%s\n", st.message);
+            }
+            assert_int_equal(rc, 0);
+            int hits = 0;
+            for (int k = 0; k < 140; ++k) {
+                int r = mdl_engine_trans_step(&g_eng, &ti, DT, &to, &st);
+                assert_true(r >= 0);
+                hits += r;
+                assert_true(finite_out(&to));
+            }
+            print_message(
+                "windmill alt %5.0f m Mach %.2f: N1 %6.2f %%  N2 %6.2f %%  W2 %6.3f kg/s  "
+                "FN %7.0f N  (2 s held: %d budget hits)\n",
+                alt[a], mach[m], to.eng.n1_pct, to.eng.n2_pct, to.eng.st[MDL_ST_2].w_kgps,
+                to.eng.fn_n, hits);
+            assert_true(to.eng.n1_pct > n1p && to.eng.n2_pct > n2p);
+            assert_true(hits <= 2);
+            assert_false(to.flame_on);
+            assert_true(to.eng.fn_n < 0.0); /* windmill drag */
+            if (a == 0 && m == 0) {
+                assert_true(to.eng.n2_pct < 2.0); /* the paper's Mach 0.08: N2 near zero */
+                assert_true(to.eng.n2_pct > 0.0);
+            }
+            n1p = to.eng.n1_pct;
+            n2p = to.eng.n2_pct;
+        }
+        assert_true(n2p > 25.0); /* Mach 1: a real windmill */
+    }
+}
+
+typedef struct {
+    double t_lit_s, t_idle_s, tgt_max_k, n2_end, n2_mid, tgt_mid_k, tgt_end_k;
+    int hits;
+    long steps;
+} start_res_t;
+
+/* start from the Mach 0.08 SLS windmill, t_end seconds */
+static void run_start(double starter_factor, double fuel_factor, bool igniters, double t_end,
+                      start_res_t *r)
+{
+    mdl_engine_in_t in;
+    memset(&in, 0, sizeof in);
+    in.mach = 0.08;
+    in.mode = MDL_MODE_PLA;
+    in.pla_deg = g_data.sched.pla_idle_deg;
+    mdl_engine_out_t so;
+    mdl_solve_status_t st;
+    assert_int_equal(mdl_engine_solve_steady(&g_eng, &in, false, &so, &st), 0);
+    mdl_trans_in_t ti;
+    mdl_trans_out_t to;
+    assert_int_equal(mdl_engine_trans_init_windmill(&g_eng, 0.0, 0.08, 0.0, DT, &ti, &to, &st), 0);
+    start_sched_t s;
+    start_sched_init(&s, so.wf_kgps, so.n2_pct);
+    s.fuel_factor = fuel_factor;
+    s.igniters_enabled = igniters;
+    ti.malf.starter_torque_factor = starter_factor;
+    memset(r, 0, sizeof *r);
+    r->t_lit_s = r->t_idle_s = -1.0;
+    int n = (int)(t_end * 70.0 + 0.5);
+    for (int k = 1; k <= n; ++k) {
+        double t = k * DT;
+        start_sched_step(&s, t, &to, &ti);
+        int rc = mdl_engine_trans_step(&g_eng, &ti, DT, &to, &st);
+        assert_true(rc >= 0);
+        assert_true(finite_out(&to));
+        r->hits += rc;
+        if (r->t_lit_s < 0.0 && to.flame_on) {
+            r->t_lit_s = t;
+        }
+        if (r->t_idle_s < 0.0 && to.eng.n2_pct >= so.n2_pct - 1.0) {
+            r->t_idle_s = t;
+        }
+        double tgt = to.eng.st[MDL_ST_45].tt_k;
+        r->tgt_max_k = tgt > r->tgt_max_k ? tgt : r->tgt_max_k;
+        if (k == n / 2) {
+            r->n2_mid = to.eng.n2_pct;
+            r->tgt_mid_k = tgt;
+        }
+    }
+    r->n2_end = to.eng.n2_pct;
+    r->tgt_end_k = to.eng.st[MDL_ST_45].tt_k;
+    r->steps = n;
+}
+
+static void test_start_nominal(void **state)
+{
+    (void)state;
+    start_res_t r;
+    run_start(0.0, 1.0, true, 70.0, &r);
+    print_message(
+        "start Mach 0.08 SLS: light-off %.2f s, idle (N2 within 1 %%) at %.1f s, peak TGT "
+        "%.0f K, N2 at 70 s %.1f %%, budget hits %d of %ld steps\n",
+        r.t_lit_s, r.t_idle_s, r.tgt_max_k, r.n2_end, r.hits, r.steps);
+    assert_true(r.t_lit_s > 0.0 && r.t_lit_s < 10.0);
+    assert_true(r.t_idle_s >= 20.0 && r.t_idle_s <= 60.0);
+    assert_true(r.tgt_max_k < TGT_START_LIMIT_K - 100.0);
+    assert_true(r.hits < 30);
+}
+
+static void test_start_no_igniters(void **state)
+{
+    (void)state;
+    start_res_t r;
+    run_start(0.0, 1.0, false, 40.0, &r);
+    print_message("start without igniters: lit %d, N2 at 40 s %.1f %% (starter only), TGT %.0f K\n",
+                  r.t_lit_s > 0.0, r.n2_end, r.tgt_max_k);
+    assert_true(r.t_lit_s < 0.0);
+    assert_true(r.n2_end < 45.0);     /* the starter alone stops short of idle */
+    assert_true(r.tgt_max_k < 350.0); /* no combustion: the fuel passes unburnt */
+}
+
+static void test_start_hung(void **state)
+{
+    (void)state;
+    start_res_t r;
+    run_start(0.2, 1.0, true, 120.0, &r);
+    print_message(
+        "hung start (starter torque x0.2): light-off %.1f s, N2 at 60 / 120 s %.1f / %.1f "
+        "%%, TGT at 60 / 120 s %.0f / %.0f K, idle reached %d\n",
+        r.t_lit_s, r.n2_mid, r.n2_end, r.tgt_mid_k, r.tgt_end_k, r.t_idle_s > 0.0);
+    assert_true(r.t_lit_s > 0.0);
+    assert_true(r.t_idle_s < 0.0);                 /* no idle in 120 s */
+    assert_true(r.n2_end < 55.0);                  /* hangs well below idle (63 %) */
+    assert_true(fabs(r.n2_end - r.n2_mid) < 5.0);  /* stagnating */
+    assert_true(r.tgt_end_k > r.tgt_mid_k + 10.0); /* turbine temperature rising */
+}
+
+static void test_start_hot(void **state)
+{
+    (void)state;
+    start_res_t r;
+    run_start(0.0, 2.0, true, 40.0, &r);
+    print_message("hot start (start fuel x2): peak TGT %.0f K (limit %.0f K), idle at %.1f s\n",
+                  r.tgt_max_k, TGT_START_LIMIT_K, r.t_idle_s);
+    assert_true(r.tgt_max_k > TGT_START_LIMIT_K);
+}
+
+/* fuel cut from flight idle at 6 km: run-down towards the windmill point */
+static void test_rundown_windmill(void **state)
+{
+    (void)state;
+    static const double machs[] = {0.6, 0.9};
+    for (int m = 0; m < 2; ++m) {
+        mdl_engine_in_t in;
+        memset(&in, 0, sizeof in);
+        in.alt_m = 6000.0;
+        in.mach = machs[m];
+        in.mode = MDL_MODE_PLA;
+        in.pla_deg = g_data.sched.pla_idle_deg;
+        mdl_trans_in_t ti, wm;
+        mdl_trans_out_t to, wo;
+        mdl_solve_status_t st;
+        assert_int_equal(
+            mdl_engine_trans_init_windmill(&g_eng, 6000.0, machs[m], 0.0, DT, &wm, &wo, &st), 0);
+        double n2_wm = wo.eng.n2_pct;
+        assert_int_equal(mdl_engine_trans_init(&g_eng, &in, DT, &ti, &to, &st), 0);
+        double n2_idle = to.eng.n2_pct, n2_20 = 0.0;
+        ti.hp_shutoff_open = false;
+        int hits = 0;
+        for (int k = 1; k <= 70 * 60; ++k) {
+            int rc = mdl_engine_trans_step(&g_eng, &ti, DT, &to, &st);
+            assert_true(rc >= 0 && finite_out(&to));
+            hits += rc;
+            n2_20 = k == 70 * 20 ? to.eng.n2_pct : n2_20;
+        }
+        print_message(
+            "6 km Mach %.1f: fuel cut at idle N2 %.1f %% -> %.1f %% (20 s) -> %.1f %% (60 "
+            "s); steady windmill point %.1f %%; budget hits %d of 4200\n",
+            machs[m], n2_idle, n2_20, to.eng.n2_pct, n2_wm, hits);
+        assert_false(to.flame_on);
+        assert_true(to.eng.n2_pct < n2_20 && n2_20 < n2_idle);
+        assert_true(to.eng.n2_pct - n2_wm > -0.5 && to.eng.n2_pct - n2_wm < 5.0);
+        assert_true(hits < 50);
+    }
+}
+
+/* relight from the steady windmill point at 6 km Mach 0.6 and 0.9:
+ * igniters and relight fuel, then the stand-in schedule (no starter) to the
+ * flight idle */
+static void test_windmill_relight(void **state)
+{
+    (void)state;
+    static const double machs[] = {0.6, 0.9};
+    for (int m = 0; m < 2; ++m) {
+        mdl_engine_in_t in;
+        memset(&in, 0, sizeof in);
+        in.alt_m = 6000.0;
+        in.mach = machs[m];
+        in.mode = MDL_MODE_PLA;
+        in.pla_deg = g_data.sched.pla_idle_deg;
+        mdl_engine_out_t so;
+        mdl_solve_status_t st;
+        assert_int_equal(mdl_engine_solve_steady(&g_eng, &in, false, &so, &st), 0);
+        mdl_trans_in_t ti;
+        mdl_trans_out_t to;
+        assert_int_equal(
+            mdl_engine_trans_init_windmill(&g_eng, 6000.0, machs[m], 0.0, DT, &ti, &to, &st), 0);
+        double n2_wm = to.eng.n2_pct;
+        start_sched_t s;
+        start_sched_init(&s, so.wf_kgps, so.n2_pct);
+        s.starter_done = true; /* windmill relight: no starter */
+        s.fuel_n2_pct = 0.0;
+        s.ign_off_n2_pct = 100.0;
+        double t_lit = -1.0, t_idle = -1.0, tgt_max = 0.0;
+        int hits = 0;
+        for (int k = 1; k <= 70 * 60; ++k) {
+            double t = k * DT;
+            start_sched_step(&s, t, &to, &ti);
+            if (to.flame_on) {
+                ti.igniters = false;
+            }
+            int rc = mdl_engine_trans_step(&g_eng, &ti, DT, &to, &st);
+            assert_true(rc >= 0 && finite_out(&to));
+            hits += rc;
+            t_lit = t_lit < 0.0 && to.flame_on ? t : t_lit;
+            t_idle = t_idle < 0.0 && to.eng.n2_pct >= so.n2_pct - 1.0 ? t : t_idle;
+            tgt_max = to.eng.st[MDL_ST_45].tt_k > tgt_max ? to.eng.st[MDL_ST_45].tt_k : tgt_max;
+        }
+        print_message("windmill relight 6 km Mach %.1f: from N2 %.1f %%, light-off %.2f s, flight "
+                      "idle (N2 %.1f %%) at %.1f s, peak TGT %.0f K, budget hits %d of 4200\n",
+                      machs[m], n2_wm, t_lit, so.n2_pct, t_idle, tgt_max, hits);
+        assert_true(t_lit > 0.0 && t_lit < 2.0);
+        assert_true(t_idle > 0.0 && t_idle < 60.0);
+        assert_true(to.flame_on);
+        assert_true(tgt_max < TGT_START_LIMIT_K);
+        assert_true(hits < 50);
+    }
+}
+
+/* fuel cut at SLS Mach 0.08 idle: run-down towards rest (no windmill at
+ * that ram pressure), converged all the way */
+static void test_rundown_to_rest(void **state)
+{
+    (void)state;
+    mdl_engine_in_t in;
+    memset(&in, 0, sizeof in);
+    in.mach = 0.08;
+    in.mode = MDL_MODE_PLA;
+    in.pla_deg = g_data.sched.pla_idle_deg;
+    mdl_trans_in_t ti;
+    mdl_trans_out_t to;
+    mdl_solve_status_t st;
+    assert_int_equal(mdl_engine_trans_init(&g_eng, &in, DT, &ti, &to, &st), 0);
+    double n2_0 = to.eng.n2_pct, n2_10 = 0.0;
+    ti.hp_shutoff_open = false;
+    int hits = 0;
+    long fb0 = g_eng.trans.stats.fallbacks;
+    for (int k = 1; k <= 70 * 60; ++k) {
+        int rc = mdl_engine_trans_step(&g_eng, &ti, DT, &to, &st);
+        assert_true(rc >= 0 && finite_out(&to));
+        hits += rc;
+        if (k == 700) {
+            n2_10 = to.eng.n2_pct;
+        }
+    }
+    print_message(
+        "run-down Mach 0.08 SLS: N2 %.1f -> %.1f %% (10 s) -> %.2f %% (60 s), N1 %.2f %%; "
+        "budget hits %d of 4200, fallbacks %ld\n",
+        n2_0, n2_10, to.eng.n2_pct, to.eng.n1_pct, hits, g_eng.trans.stats.fallbacks - fb0);
+    assert_true(to.eng.n2_pct < 3.0);
+    assert_true(n2_10 < 0.5 * n2_0);
+    assert_true(hits < 200);
+    assert_int_equal(g_eng.trans.stats.fallbacks - fb0, 0);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_windmill_vs_mach),  cmocka_unit_test(test_start_nominal),
+        cmocka_unit_test(test_start_no_igniters), cmocka_unit_test(test_start_hung),
+        cmocka_unit_test(test_start_hot),         cmocka_unit_test(test_rundown_windmill),
+        cmocka_unit_test(test_windmill_relight),  cmocka_unit_test(test_rundown_to_rest),
+    };
+    return cmocka_run_group_tests(tests, setup, teardown);
+}
