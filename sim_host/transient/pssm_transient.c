@@ -3,13 +3,15 @@
  *
  *   pssm_transient [-e ENGINE.cfg] [--hz HZ] [--mach M] fig6 -o OUTDIR
  *
- * fig6: the paper's Figure 6 sequence as far as the model covers it: idle,
- * slam to max reheat, hold, chop to idle, shut-down (HP shut-off closed) and
- * run-down.  The actuator demands come from a minimal stand-in for the DECU
- * (documented in docs/engine.md): fuel under a WF/P3 acceleration and
- * deceleration limit interpolated on N2 between the steady idle and max-dry
- * points, VIGV and A8 following N2 between those points, reheat lit at 97 %
- * of the dry N2 span with A8 opening with the reheat fuel.  Writes
+ * fig6: the paper's Figure 6 sequence: windmill (Mach 0.08), start (air
+ * starter, igniters, start fuel schedule: start_sched.h), idle, slam to max
+ * reheat, hold, chop to idle, shut-down (HP shut-off closed) and run-down
+ * towards the windmill.  The actuator demands come from a minimal stand-in
+ * for the DECU (documented in docs/engine.md): the start schedule and its
+ * idle governor until the slam, then fuel under a WF/P3 acceleration and deceleration
+ * limit interpolated on N2 between the steady idle and max-dry points, VIGV
+ * and A8 following N2 between those points, reheat lit at 97 % of the dry N2
+ * span with A8 opening with the reheat fuel.  Writes
  * OUTDIR/fig6.csv, OUTDIR/fig6.gp, OUTDIR/fig6.png (gnuplot) and prints a
  * summary.  Exit 0 ok, 1 model error, 2 usage.
  */
@@ -21,6 +23,7 @@
 
 #include "mdl_engine.h"
 #include "mdl_engine_data.h"
+#include "start_sched.h"
 
 static mdl_engine_data_t g_d;
 static mdl_engine_t g_e;
@@ -37,7 +40,7 @@ static void pla_in(mdl_engine_in_t *in, double alt, double mach, double pla)
     in->mach = mach;
     in->mode = MDL_MODE_PLA;
     in->pla_deg = pla;
-    in->pw_offtake_w = g_d.pw_offtake_des_w;
+    in->pw_offtake_w = 0.0; /* Fig. 6 run without aircraft power offtake (docs/engine.md) */
 }
 
 typedef struct {
@@ -53,7 +56,12 @@ static void demand(const pts_t *p, const mdl_engine_out_t *o, bool up, double dt
     double r0 = p->idle.wf_kgps / p->idle.p3_pa, r1 = p->dry.wf_kgps / p->dry.p3_pa;
     double ratio = r0 + f * (r1 - r0);
     if (up) {
+        /* acceleration: the limit line, but rising by at least 0.05 kg/s per
+         * second (after a start the metal still soaks heat, P3 is below the
+         * steady line and the limit alone would hold the fuel back) */
         double lim = 1.3 * ratio * o->p3_pa;
+        double floor = ti->wf_kgps + 0.05 * dt; /* at least +0.05 kg/s per second */
+        lim = lim > floor ? lim : floor;
         ti->wf_kgps = lim < p->dry.wf_kgps ? lim : p->dry.wf_kgps;
     } else {
         double lim = 0.6 * ratio * o->p3_pa;
@@ -81,7 +89,7 @@ static void demand(const pts_t *p, const mdl_engine_out_t *o, bool up, double dt
 static int fig6(const char *dir, double hz, double mach)
 {
     const double alt = 0.0, dt = 1.0 / hz;
-    const double t_slam = 5.0, t_chop = 20.0, t_cut = 32.0, t_end = 60.0;
+    const double t_start = 5.0, t_slam = 70.0, t_chop = 85.0, t_cut = 100.0, t_end = 150.0;
     pts_t p;
     mdl_engine_in_t in;
     mdl_solve_status_t st;
@@ -102,10 +110,13 @@ static int fig6(const char *dir, double hz, double mach)
     }
     mdl_trans_in_t ti;
     mdl_trans_out_t to;
-    if (mdl_engine_trans_init(&g_e, &in, dt, &ti, &to, &st) != 0) {
-        fprintf(stderr, "pssm_transient: init: %s\n", st.message);
+    if (mdl_engine_trans_init_windmill(&g_e, alt, mach, 0.0, dt, &ti, &to, &st) != 0) {
+        fprintf(stderr, "pssm_transient: windmill init: %s\n", st.message);
         return 1;
     }
+    start_sched_t ss;
+    start_sched_init(&ss, p.idle.wf_kgps, p.idle.n2_pct);
+    double n2_windmill = to.eng.n2_pct, t_lit = -1.0, t_idle = -1.0, tgt_start = 0.0;
     char path[1200];
     mkdir(dir, 0775);
     snprintf(path, sizeof path, "%s/fig6.csv", dir);
@@ -115,15 +126,24 @@ static int fig6(const char *dir, double hz, double mach)
         return 1;
     }
     fprintf(csv, "t_s,n1_pct,n2_pct,fn_kn,wf_kgps,wfr_kgps,a8_m2,tbt_k,hpc_sm_pct,flame,iter,"
-                 "converged\n");
+                 "converged,tgt_k,starter\n");
     double t_rh = -1.0, t95 = -1.0, t_left = -1.0;
     long n = 0, hits = 0;
     int bad_run = 0;
     for (long k = 1; (double)k * dt <= t_end + 1e-9; ++k) {
         double t = (double)k * dt;
         bool up = t >= t_slam && t < t_chop;
-        demand(&p, &to.eng, up, dt, &t_rh, &ti);
-        ti.hp_shutoff_open = t < t_cut;
+        if (t < t_start) {
+            ti.starter_cmd = 0.0; /* windmilling */
+        } else if (t < t_slam) {
+            /* start, then the same schedule's idle governor holds idle */
+            start_sched_step(&ss, t - t_start, &to, &ti);
+        } else {
+            ti.starter_cmd = 0.0;
+            ti.igniters = false;
+            demand(&p, &to.eng, up, dt, &t_rh, &ti);
+            ti.hp_shutoff_open = t < t_cut;
+        }
         int rc = mdl_engine_trans_step(&g_e, &ti, dt, &to, &st);
         if (rc < 0) {
             fprintf(stderr, "pssm_transient: t = %.3f s: %s\n", t, st.message);
@@ -136,6 +156,15 @@ static int fig6(const char *dir, double hz, double mach)
          * for 0.5 s in a row (sub-idle run-down: maps below their lowest
          * speed line, see docs/engine.md); the run ends there */
         bad_run = rc != 0 && st.max_resid > 1e-3 ? bad_run + 1 : 0;
+        if (t_lit < 0.0 && to.flame_on) {
+            t_lit = t;
+        }
+        if (t_idle < 0.0 && t > t_start && to.eng.n2_pct >= p.idle.n2_pct - 1.0) {
+            t_idle = t;
+        }
+        if (t_idle < 0.0 && to.eng.st[MDL_ST_45].tt_k > tgt_start) {
+            tgt_start = to.eng.st[MDL_ST_45].tt_k;
+        }
         if (bad_run > hz / 2) {
             t_left = t;
             break;
@@ -143,15 +172,21 @@ static int fig6(const char *dir, double hz, double mach)
         if (t95 < 0.0 && t > t_slam && to.eng.fn_n > 0.95 * p.rh.fn_n) {
             t95 = t - t_slam;
         }
-        fprintf(csv, "%.4f,%.3f,%.3f,%.4f,%.4f,%.4f,%.4f,%.1f,%.2f,%d,%d,%d\n", t, to.eng.n1_pct,
-                to.eng.n2_pct, to.eng.fn_n / 1e3, ti.hp_shutoff_open ? ti.wf_kgps : 0.0,
-                ti.wfr_kgps, ti.a8_m2, to.eng.tbt_k, to.eng.hpc_sm_pct, to.flame_on ? 1 : 0,
-                st.iterations, rc == 0 ? 1 : 0);
+        fprintf(csv, "%.4f,%.3f,%.3f,%.4f,%.4f,%.4f,%.4f,%.1f,%.2f,%d,%d,%d,%.1f,%d\n", t,
+                to.eng.n1_pct, to.eng.n2_pct, to.eng.fn_n / 1e3,
+                ti.hp_shutoff_open ? ti.wf_kgps : 0.0, ti.wfr_kgps, ti.a8_m2, to.eng.tbt_k,
+                to.eng.hpc_sm_pct, to.flame_on ? 1 : 0, st.iterations, rc == 0 ? 1 : 0,
+                to.eng.st[MDL_ST_45].tt_k, to.starter_engaged ? 1 : 0);
     }
     fclose(csv);
-    printf("fig6: Mach %.2f SLS, %g Hz: idle N2 %.1f %%, FN %.2f kN; slam at %.0f s: 95 %% of "
-           "max reheat (%.1f kN) after %.2f s; chop at %.0f s; fuel shut-off at %.0f s\n",
-           mach, hz, p.idle.n2_pct, p.idle.fn_n / 1e3, t_slam, p.rh.fn_n / 1e3, t95, t_chop, t_cut);
+    printf("fig6: Mach %.2f SLS, %g Hz: windmill N2 %.2f %%; start at %.0f s: light-off at "
+           "%.2f s, idle (N2 within 1 %%) at %.1f s, peak TGT %.0f K\n",
+           mach, hz, n2_windmill, t_start, t_lit, t_idle, tgt_start);
+    printf("fig6: idle N2 %.1f %%, FN %.2f kN; slam at %.0f s: 95 %% of "
+           "max reheat (%.1f kN) after %.2f s; chop at %.0f s; fuel shut-off at %.0f s; N2 at "
+           "%.0f s %.1f %%\n",
+           p.idle.n2_pct, p.idle.fn_n / 1e3, t_slam, p.rh.fn_n / 1e3, t95, t_chop, t_cut, t_end,
+           to.eng.n2_pct);
     printf("fig6: %ld steps, %ld over the iteration budget (%.2f %%)\n", n, hits,
            100.0 * (double)hits / (double)n);
     if (t_left > 0.0) {
@@ -165,20 +200,19 @@ static int fig6(const char *dir, double hz, double mach)
         fprintf(stderr, "pssm_transient: %s: cannot write\n", path);
         return 1;
     }
-    fprintf(
-        gp,
-        "set terminal pngcairo size 1000,600 noenhanced\n"
-        "set output '%s/fig6.png'\n"
-        "set datafile separator ','\n"
-        "set title 'PSSM %s transient, Mach %.2f SLS ISA, %g Hz, open loop "
-        "(idle, slam to max reheat, chop, fuel shut-off, run-down; windmill start not modelled)'\n"
-        "set xlabel 'time (s)'\nset ylabel 'N2 (%%)'\nset y2label 'net thrust (kN)'\n"
-        "set ytics nomirror\nset y2tics\nset grid\nset key bottom center\n"
-        "set yrange [0:110]\nset y2range [0:100]\n"
-        "plot '%s/fig6.csv' every ::1 using 1:3 with lines lw 2 title 'N2 (%%)', "
-        "'' every ::1 using 1:4 axes x1y2 with lines lw 2 title 'FN (kN)', "
-        "'' every ::1 using 1:2 with lines lw 1 dt 2 title 'N1 (%%)'\n",
-        dir, g_d.name, mach, hz, dir);
+    fprintf(gp,
+            "set terminal pngcairo size 1200,600 noenhanced\n"
+            "set output '%s/fig6.png'\n"
+            "set datafile separator ','\n"
+            "set title 'PSSM %s transient, Mach %.2f SLS ISA, %g Hz, open loop "
+            "(windmill, start, idle, slam to max reheat, chop, fuel shut-off, run-down)'\n"
+            "set xlabel 'time (s)'\nset ylabel 'N2 (%%)'\nset y2label 'net thrust (kN)'\n"
+            "set ytics nomirror\nset y2tics\nset grid\nset key bottom center\n"
+            "set yrange [0:110]\nset y2range [-10:100]\n"
+            "plot '%s/fig6.csv' every ::1 using 1:3 with lines lw 2 title 'N2 (%%)', "
+            "'' every ::1 using 1:4 axes x1y2 with lines lw 2 title 'FN (kN)', "
+            "'' every ::1 using 1:2 with lines lw 1 dt 2 title 'N1 (%%)'\n",
+            dir, g_d.name, mach, hz, dir);
     fclose(gp);
     char cmd[1400];
     snprintf(cmd, sizeof cmd, "gnuplot '%s/fig6.gp'", dir);

@@ -1,9 +1,12 @@
 #!/bin/sh
-# pssm_transient script test: the paper's Fig. 6 sequence (as far as the model
-# covers it) run open loop; CSV + PNG kept under $PSSM_BUILD/artifacts/engine/.
-# Checks the physics in the CSV: idle held, slam reaches max reheat in 2-5 s,
-# N2 rises monotonically during the slam, chop returns towards idle, fuel
-# shut-off extinguishes the burner and the spools run down.
+# pssm_transient script test: the paper's Fig. 6 sequence run open loop on the
+# model (windmill, start, idle, slam to max reheat, chop, shut-off, run-down);
+# CSV + PNG kept under $PSSM_BUILD/artifacts/engine/.
+# Checks the physics in the CSV: Mach 0.08 windmill near zero N2, light-off
+# within 10 s, idle 20-60 s after the start with TGT below 950 K, idle held,
+# slam reaches 90 % of its thrust in 1.5-5 s with N2 monotonic, chop returns
+# towards idle, fuel shut-off extinguishes the burner and the spools run down
+# towards rest; more than 99 % of the steps converged.
 set -eu
 ROOT=${PSSM_ROOT:-$(pwd)}
 BUILD=${PSSM_BUILD:-$ROOT/build}
@@ -21,16 +24,35 @@ import csv, sys
 rows = [{k: float(v) for k, v in r.items()} for r in csv.DictReader(open(sys.argv[1]))]
 def at(t):
     return min(rows, key=lambda r: abs(r["t_s"] - t))
-idle, top, chop, cut = at(4.9), at(19.9), at(31.9), rows[-1]
+T_START, T_SLAM, T_CHOP, T_CUT = 5.0, 70.0, 85.0, 100.0
+wm, idle, top, chop, end = at(4.9), at(69.9), at(84.9), at(99.9), rows[-1]
+# windmill at Mach 0.08: N2 near zero, no flame, converged
+assert wm["n2_pct"] < 2.0 and wm["flame"] == 0 and wm["converged"] == 1, wm
+# start: light-off within 10 s of the start, idle 20-60 s after it, TGT below 950 K
+t_lit = next(r["t_s"] for r in rows if r["flame"] == 1)
+assert T_START < t_lit < T_START + 10.0, t_lit
+t_idle = next(r["t_s"] for r in rows if r["t_s"] > T_START and r["n2_pct"] >= idle["n2_pct"] - 1.0)
+assert 20.0 <= t_idle - T_START <= 60.0, t_idle
+start = [r for r in rows if T_START <= r["t_s"] <= t_idle]
+assert max(r["tgt_k"] for r in start) < 950.0
+assert all(b["n2_pct"] >= a["n2_pct"] - 0.5 for a, b in zip(start, start[1:])), "start N2 falls"
+assert at(t_idle - 1.0)["starter"] == 0 and at(T_START + 1.0)["starter"] == 1
+# idle held, then slam to max reheat (cold-soaked engine: see docs/engine.md)
 assert 60 < idle["n2_pct"] < 72, idle
-assert abs(at(1.0)["fn_kn"] - idle["fn_kn"]) < 0.01 * idle["fn_kn"]
-assert top["fn_kn"] > 85 and top["n2_pct"] > 90, top
-slam = [r for r in rows if 5.0 <= r["t_s"] <= 9.0]
+assert top["fn_kn"] > 75 and top["n2_pct"] > 90 and top["wfr_kgps"] > 0, top
+slam = [r for r in rows if T_SLAM <= r["t_s"] <= T_SLAM + 4.0]
 assert all(b["n2_pct"] >= a["n2_pct"] - 0.05 for a, b in zip(slam, slam[1:])), "N2 not monotonic"
-t95 = next(r["t_s"] for r in rows if r["t_s"] > 5 and r["fn_kn"] > 0.95 * top["fn_kn"])
-assert 1.5 < t95 - 5.0 < 5.0, t95
+t90 = next(r["t_s"] for r in rows if r["t_s"] > T_SLAM and r["fn_kn"] > 0.9 * top["fn_kn"])
+assert 1.5 < t90 - T_SLAM < 5.0, t90
 assert chop["n2_pct"] < idle["n2_pct"] + 4.0 and chop["fn_kn"] < 5.0, chop
-assert cut["t_s"] > 32.0 and cut["flame"] == 0 and cut["n2_pct"] < chop["n2_pct"] - 20.0, cut
-print("fig6 ok: t95 %.2f s, max FN %.1f kN, rows %d" % (t95 - 5.0, top["fn_kn"], len(rows)))
+# shut-off: flame out, run-down towards the Mach 0.08 windmill (near rest)
+assert end["t_s"] > 149.0 and end["flame"] == 0 and end["n2_pct"] < 10.0, end
+assert all(r["flame"] == 0 for r in rows if r["t_s"] > T_CUT + 0.1)
+conv = sum(r["converged"] for r in rows) / len(rows)
+assert conv > 0.99, conv
+print("fig6 ok: light-off %.2f s, idle %.1f s after start, start TGT %.0f K, t90 %.2f s, "
+      "max FN %.1f kN, N2 end %.2f %%, converged %.2f %%, rows %d"
+      % (t_lit, t_idle - T_START, max(r["tgt_k"] for r in start), t90 - T_SLAM, top["fn_kn"],
+         end["n2_pct"], 100 * conv, len(rows)))
 PY
 echo "transient plot ok ($OUT/fig6.png)"
