@@ -2,7 +2,9 @@
  * Transient-step benchmark (make bench -> docs/performance.md): wall time per
  * 70 Hz step (median, p99, p99.9), iterations and Jacobian refreshes per
  * step, for an idle -> max reheat slam at SLS and for accel/decel cycles at
- * 8 km Mach 0.9.  "bench_engine_trans CASE N" runs only the measured region
+ * 8 km Mach 0.9, and for a start from the Mach 0.08 SLS windmill to idle
+ * (stand-in start schedule, sim_host/transient/start_sched.h).
+ * "bench_engine_trans CASE N" runs only the measured region
  * (function bench_steps) for callgrind (tests/unit/engine/bench_engine_trans.sh).
  */
 #include <math.h>
@@ -13,12 +15,32 @@
 
 #include "mdl_engine.h"
 #include "mdl_engine_data.h"
+#include "start_sched.h"
 
 static mdl_engine_data_t g_d;
 static mdl_engine_t g_e;
 static mdl_engine_out_t g_idle, g_dry, g_rh;
 static mdl_trans_in_t g_ti;
 static mdl_trans_out_t g_to;
+static start_sched_t g_ss;
+
+/* start case: windmill at Mach 0.08 SLS, start schedule towards idle */
+static int prepare_start(void)
+{
+    mdl_engine_in_t in;
+    mdl_solve_status_t st;
+    memset(&in, 0, sizeof in);
+    in.mach = 0.08;
+    in.mode = MDL_MODE_PLA;
+    in.pla_deg = g_d.sched.pla_idle_deg;
+    if (mdl_engine_solve_steady(&g_e, &in, false, &g_idle, &st) != 0 ||
+        mdl_engine_trans_init_windmill(&g_e, 0.0, 0.08, 0.0, 1.0 / 70, &g_ti, &g_to, &st) != 0) {
+        fprintf(stderr, "bench_engine_trans: start: %s\n", st.message);
+        return -1;
+    }
+    start_sched_init(&g_ss, g_idle.wf_kgps, g_idle.n2_pct);
+    return 0;
+}
 
 static double now_s(void)
 {
@@ -53,6 +75,9 @@ static void pla_in(mdl_engine_in_t *in, double alt, double mach, double pla)
 /* prepare a case: steady schedule points, transient initialised at idle */
 static int prepare(int c)
 {
+    if (c == 2) {
+        return prepare_start();
+    }
     double alt = c == 0 ? 0.0 : 8000.0, mach = c == 0 ? 0.0 : 0.9;
     mdl_engine_in_t in;
     mdl_solve_status_t st;
@@ -137,7 +162,11 @@ __attribute__((noinline)) void bench_steps(int c, int n, double *t, double *tc)
     for (int k = 0; k < n; ++k) {
         /* slam: 8 s up; cycles: 4 s up, 4 s down */
         bool up = c == 0 ? true : (k / 280) % 2 == 0;
-        demand(up, &t_rh);
+        if (c == 2) {
+            start_sched_step(&g_ss, (k + 1) / 70.0, &g_to, &g_ti);
+        } else {
+            demand(up, &t_rh);
+        }
         double c0 = tc ? cpu_s() : 0.0;
         double t0 = now_s();
         int rc = mdl_engine_trans_step(&g_e, &g_ti, 1.0 / 70, &g_to, &st);
@@ -165,10 +194,11 @@ int main(int argc, char **argv)
         fprintf(stderr, "bench_engine_trans: %s\n", err);
         return 1;
     }
-    static const char *const names[2] = {"slam idle -> max reheat, SLS (8 s)",
-                                         "accel/decel cycles idle <-> max reheat, 8 km M0.9"};
+    static const char *const names[3] = {"slam idle -> max reheat, SLS (8 s)",
+                                         "accel/decel cycles idle <-> max reheat, 8 km M0.9",
+                                         "start Mach 0.08 SLS windmill -> idle (40 s)"};
     if (argc == 3) { /* single region for callgrind */
-        int c = strcmp(argv[1], "slam") == 0 ? 0 : 1;
+        int c = strcmp(argv[1], "slam") == 0 ? 0 : (strcmp(argv[1], "start") == 0 ? 2 : 1);
         if (prepare(c) != 0) {
             return 1;
         }
@@ -176,20 +206,21 @@ int main(int argc, char **argv)
         printf("iterations %ld refreshes %ld hits %ld\n", s_iter, s_ref, s_hits);
         return 0;
     }
-    enum { STEPS = 560, REPS = 10, N = STEPS * REPS };
-    static double t[N], tc[N];
+    enum { STEPS = 560, REPS = 10, N_MAX = 2800 * 3 };
+    static double t[N_MAX], tc[N_MAX];
     printf("## Engine model, transient step (model/engine, 70 Hz)\n\n");
     printf("| case | steps | median | p99 | p99.9 | p99.9 thread CPU | max | iterations/step | "
            "refreshes/step | budget hits |\n");
     printf("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n");
-    for (int c = 0; c < 2; ++c) {
+    for (int c = 0; c < 3; ++c) {
+        int steps = c == 2 ? 2800 : STEPS, reps = c == 2 ? 3 : REPS, N = steps * reps;
         s_iter = s_ref = s_hits = 0;
-        for (int r = 0; r < REPS; ++r) {
+        for (int r = 0; r < reps; ++r) {
             if (prepare(c) != 0) {
                 fprintf(stderr, "bench_engine_trans: case %d does not initialise\n", c);
                 return 1;
             }
-            bench_steps(c, STEPS, t + (ptrdiff_t)r * STEPS, tc + (ptrdiff_t)r * STEPS);
+            bench_steps(c, steps, t + (ptrdiff_t)r * steps, tc + (ptrdiff_t)r * steps);
         }
         qsort(t, N, sizeof t[0], cmp);
         qsort(tc, N, sizeof tc[0], cmp);

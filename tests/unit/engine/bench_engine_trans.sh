@@ -9,7 +9,7 @@ if command -v valgrind >/dev/null 2>&1; then
     echo
     echo "| callgrind (instructions per 70 Hz step) | steps | per step | iterations | refreshes |"
     echo "| --- | --- | --- | --- | --- |"
-    for m in "slam 560" "cycles 1120"; do
+    for m in "slam 560" "cycles 1120" "start 2800"; do
         set -- $m
         out=$(valgrind --tool=callgrind --callgrind-out-file=/dev/null --collect-atstart=no \
               --toggle-collect=bench_steps "$B" "$1" "$2" 2>&1)
