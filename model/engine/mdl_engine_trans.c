@@ -272,10 +272,9 @@ int mdl_engine_trans_step(mdl_engine_t *e, const mdl_trans_in_t *in, double dt_s
  * shut off and the spools run down in pseudo-time with a growing step
  * (implicit Euler: a step of 100 s or more is a steady solve of the torque
  * balance), until the speeds change by less than 1e-7 per step; at Mach 0
- * this ends at rest (the solver's speed floor, MDL_N_REST_REL).  Metal
- * temperatures are set to the gas temperatures (no soakage heat at a
- * steady point); the Jacobian is built at dt_s, so the first real step is
- * cheap. */
+ * this ends near rest (below 1 % speed, see below).  Metal temperatures are set to the gas
+ * temperatures (no soakage heat at a steady point); the Jacobian is built at dt_s, so the first
+ * real step is cheap. */
 int mdl_engine_trans_init_windmill(mdl_engine_t *e, double alt_m, double mach, double disa_k,
                                    double dt_s, mdl_trans_in_t *tin, mdl_trans_out_t *out,
                                    mdl_solve_status_t *st)
@@ -336,7 +335,12 @@ int mdl_engine_trans_init_windmill(mdl_engine_t *e, double alt_m, double mach, d
     }
     e->data.soak_on = soak;
     t->tol = tol;
-    if (settled < 3) {
+    /* at Mach ~0 there is no windmill: the run-down approaches rest
+     * asymptotically (flows of a few 10 g/s, torques ~1e-6 of design) and
+     * the pseudo-time steps do not settle to 1e-6; below 1 % speed with the
+     * matching within 1e-3 the point is taken as rest */
+    bool rest = mach < 0.05 && t->x[X_N1] < 0.01 && t->x[X_N2] < 0.01 && st->max_resid < 1e-3;
+    if (settled < 3 && !rest) {
         char wn[24];
         snprintf(wn, sizeof wn, "%.23s", st->worst_name);
         snprintf(st->message, sizeof st->message,

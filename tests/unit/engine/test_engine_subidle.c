@@ -21,6 +21,11 @@
 #include "mdl_engine_data.h"
 #include "start_sched.h"
 
+#include "alloc_counter.h"
+
+/* Allocations are counted in the plain build only (ASan owns malloc). */
+#define COUNT_ALLOCS TEST_ALLOC_INTERPOSED
+
 #define DT                (1.0 / 70.0)
 /* over-temperature limit of a start (TGT = T45, LP turbine entry) */
 #define TGT_START_LIMIT_K 950.0
@@ -105,18 +110,19 @@ static void test_windmill_vs_mach(void **state)
 }
 
 typedef struct {
+    double n1_0, n2_0; /* windmill (rest) speeds at the start */
     double t_lit_s, t_idle_s, tgt_max_k, n2_end, n2_mid, tgt_mid_k, tgt_end_k;
     int hits;
-    long steps;
+    long steps, allocs;
 } start_res_t;
 
 /* start from the Mach 0.08 SLS windmill, t_end seconds */
-static void run_start(double starter_factor, double fuel_factor, bool igniters, double t_end,
-                      start_res_t *r)
+static void run_start_at(double mach, double starter_factor, double fuel_factor, bool igniters,
+                         double t_end, start_res_t *r)
 {
     mdl_engine_in_t in;
     memset(&in, 0, sizeof in);
-    in.mach = 0.08;
+    in.mach = mach;
     in.mode = MDL_MODE_PLA;
     in.pla_deg = g_data.sched.pla_idle_deg;
     mdl_engine_out_t so;
@@ -124,15 +130,19 @@ static void run_start(double starter_factor, double fuel_factor, bool igniters, 
     assert_int_equal(mdl_engine_solve_steady(&g_eng, &in, false, &so, &st), 0);
     mdl_trans_in_t ti;
     mdl_trans_out_t to;
-    assert_int_equal(mdl_engine_trans_init_windmill(&g_eng, 0.0, 0.08, 0.0, DT, &ti, &to, &st), 0);
+    assert_int_equal(mdl_engine_trans_init_windmill(&g_eng, 0.0, mach, 0.0, DT, &ti, &to, &st), 0);
+    r->n2_0 = to.eng.n2_pct;
+    r->n1_0 = to.eng.n1_pct;
     start_sched_t s;
     start_sched_init(&s, so.wf_kgps, so.n2_pct);
     s.fuel_factor = fuel_factor;
     s.igniters_enabled = igniters;
     ti.malf.starter_torque_factor = starter_factor;
-    memset(r, 0, sizeof *r);
     r->t_lit_s = r->t_idle_s = -1.0;
+    r->tgt_max_k = r->n2_mid = r->tgt_mid_k = 0.0;
+    r->hits = 0;
     int n = (int)(t_end * 70.0 + 0.5);
+    long a0 = test_alloc_count();
     for (int k = 1; k <= n; ++k) {
         double t = k * DT;
         start_sched_step(&s, t, &to, &ti);
@@ -153,9 +163,32 @@ static void run_start(double starter_factor, double fuel_factor, bool igniters, 
             r->tgt_mid_k = tgt;
         }
     }
+    r->allocs = test_alloc_count() - a0;
     r->n2_end = to.eng.n2_pct;
     r->tgt_end_k = to.eng.st[MDL_ST_45].tt_k;
     r->steps = n;
+}
+
+static void run_start(double starter_factor, double fuel_factor, bool igniters, double t_end,
+                      start_res_t *r)
+{
+    run_start_at(0.08, starter_factor, fuel_factor, igniters, t_end, r);
+}
+
+/* Mach 0: no windmill, the start begins at rest */
+static void test_start_from_rest(void **state)
+{
+    (void)state;
+    start_res_t r;
+    run_start_at(0.0, 0.0, 1.0, true, 60.0, &r);
+    print_message(
+        "start from rest, Mach 0 SLS: from N1 %.2f %% N2 %.2f %%, light-off %.2f s, idle at "
+        "%.1f s, peak TGT %.0f K, budget hits %d of %ld steps\n",
+        r.n1_0, r.n2_0, r.t_lit_s, r.t_idle_s, r.tgt_max_k, r.hits, r.steps);
+    assert_true(r.n1_0 < 1.0 && r.n2_0 < 1.0);
+    assert_true(r.t_idle_s >= 20.0 && r.t_idle_s <= 60.0);
+    assert_true(r.tgt_max_k < TGT_START_LIMIT_K - 100.0);
+    assert_true(r.hits < 30);
 }
 
 static void test_start_nominal(void **state)
@@ -165,8 +198,11 @@ static void test_start_nominal(void **state)
     run_start(0.0, 1.0, true, 70.0, &r);
     print_message(
         "start Mach 0.08 SLS: light-off %.2f s, idle (N2 within 1 %%) at %.1f s, peak TGT "
-        "%.0f K, N2 at 70 s %.1f %%, budget hits %d of %ld steps\n",
-        r.t_lit_s, r.t_idle_s, r.tgt_max_k, r.n2_end, r.hits, r.steps);
+        "%.0f K, N2 at 70 s %.1f %%, budget hits %d of %ld steps, allocations %ld\n",
+        r.t_lit_s, r.t_idle_s, r.tgt_max_k, r.n2_end, r.hits, r.steps, r.allocs);
+#if COUNT_ALLOCS
+    assert_int_equal(r.allocs, 0); /* zero allocations per step, sub-idle too */
+#endif
     assert_true(r.t_lit_s > 0.0 && r.t_lit_s < 10.0);
     assert_true(r.t_idle_s >= 20.0 && r.t_idle_s <= 60.0);
     assert_true(r.tgt_max_k < TGT_START_LIMIT_K - 100.0);
@@ -342,10 +378,11 @@ static void test_rundown_to_rest(void **state)
 int main(void)
 {
     const struct CMUnitTest tests[] = {
-        cmocka_unit_test(test_windmill_vs_mach),  cmocka_unit_test(test_start_nominal),
-        cmocka_unit_test(test_start_no_igniters), cmocka_unit_test(test_start_hung),
-        cmocka_unit_test(test_start_hot),         cmocka_unit_test(test_rundown_windmill),
-        cmocka_unit_test(test_windmill_relight),  cmocka_unit_test(test_rundown_to_rest),
+        cmocka_unit_test(test_windmill_vs_mach), cmocka_unit_test(test_start_nominal),
+        cmocka_unit_test(test_start_from_rest),  cmocka_unit_test(test_start_no_igniters),
+        cmocka_unit_test(test_start_hung),       cmocka_unit_test(test_start_hot),
+        cmocka_unit_test(test_rundown_windmill), cmocka_unit_test(test_windmill_relight),
+        cmocka_unit_test(test_rundown_to_rest),
     };
     return cmocka_run_group_tests(tests, setup, teardown);
 }
