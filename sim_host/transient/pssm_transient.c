@@ -114,8 +114,8 @@ static int fig6(const char *dir, double hz, double mach)
         fprintf(stderr, "pssm_transient: windmill init: %s\n", st.message);
         return 1;
     }
-    start_sched_t ss;
-    start_sched_init(&ss, p.idle.wf_kgps, p.idle.n2_pct);
+    sim_start_sched_t ss;
+    sim_start_sched_init(&ss, p.idle.wf_kgps, p.idle.n2_pct);
     double n2_windmill = to.eng.n2_pct, t_lit = -1.0, t_idle = -1.0, tgt_start = 0.0;
     char path[1200];
     mkdir(dir, 0775);
@@ -137,7 +137,7 @@ static int fig6(const char *dir, double hz, double mach)
             ti.starter_cmd = 0.0; /* windmilling */
         } else if (t < t_slam) {
             /* start, then the same schedule's idle governor holds idle */
-            start_sched_step(&ss, t - t_start, &to, &ti);
+            sim_start_sched_step(&ss, t - t_start, &to, &ti);
         } else {
             ti.starter_cmd = 0.0;
             ti.igniters = false;

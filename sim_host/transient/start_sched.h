@@ -29,9 +29,10 @@ typedef struct {
     /* state */
     bool running, fuel_on, starter_done;
     double t_fuel_s;
-} start_sched_t;
+} sim_start_sched_t;
 
-static inline void start_sched_init(start_sched_t *s, double wf_idle_kgps, double n2_idle_pct)
+static inline void sim_start_sched_init(sim_start_sched_t *s, double wf_idle_kgps,
+                                        double n2_idle_pct)
 {
     s->cutout_n2_pct = 55.0;
     s->fuel_n2_pct = 15.0;
@@ -52,8 +53,8 @@ static inline void start_sched_init(start_sched_t *s, double wf_idle_kgps, doubl
 }
 
 /* one control step at time t_s from the last model outputs o */
-static inline void start_sched_step(start_sched_t *s, double t_s, const mdl_trans_out_t *o,
-                                    mdl_trans_in_t *ti)
+static inline void sim_start_sched_step(sim_start_sched_t *s, double t_s, const mdl_trans_out_t *o,
+                                        mdl_trans_in_t *ti)
 {
     double n2 = o->eng.n2_pct;
     if (!s->running) {

@@ -22,7 +22,7 @@ static mdl_engine_t g_e;
 static mdl_engine_out_t g_idle, g_dry, g_rh;
 static mdl_trans_in_t g_ti;
 static mdl_trans_out_t g_to;
-static start_sched_t g_ss;
+static sim_start_sched_t g_ss;
 
 /* start case: windmill at Mach 0.08 SLS, start schedule towards idle */
 static int prepare_start(void)
@@ -38,7 +38,7 @@ static int prepare_start(void)
         fprintf(stderr, "bench_engine_trans: start: %s\n", st.message);
         return -1;
     }
-    start_sched_init(&g_ss, g_idle.wf_kgps, g_idle.n2_pct);
+    sim_start_sched_init(&g_ss, g_idle.wf_kgps, g_idle.n2_pct);
     return 0;
 }
 
@@ -163,7 +163,7 @@ __attribute__((noinline)) void bench_steps(int c, int n, double *t, double *tc)
         /* slam: 8 s up; cycles: 4 s up, 4 s down */
         bool up = c == 0 ? true : (k / 280) % 2 == 0;
         if (c == 2) {
-            start_sched_step(&g_ss, (k + 1) / 70.0, &g_to, &g_ti);
+            sim_start_sched_step(&g_ss, (k + 1) / 70.0, &g_to, &g_ti);
         } else {
             demand(up, &t_rh);
         }
@@ -213,7 +213,7 @@ int main(int argc, char **argv)
            "refreshes/step | budget hits |\n");
     printf("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n");
     for (int c = 0; c < 3; ++c) {
-        int steps = c == 2 ? 2800 : STEPS, reps = c == 2 ? 3 : REPS, N = steps * reps;
+        int steps = c == 2 ? 2800 : STEPS, reps = c == 2 ? 3 : REPS, n_samp = steps * reps;
         s_iter = s_ref = s_hits = 0;
         for (int r = 0; r < reps; ++r) {
             if (prepare(c) != 0) {
@@ -222,14 +222,14 @@ int main(int argc, char **argv)
             }
             bench_steps(c, steps, t + (ptrdiff_t)r * steps, tc + (ptrdiff_t)r * steps);
         }
-        qsort(t, N, sizeof t[0], cmp);
-        qsort(tc, N, sizeof tc[0], cmp);
+        qsort(t, n_samp, sizeof t[0], cmp);
+        qsort(tc, n_samp, sizeof tc[0], cmp);
         printf(
             "| %s | %d | %.1f us | %.1f us | %.1f us | %.1f us | %.1f us | %.2f | %.3f | %.2f %% "
             "|\n",
-            names[c], N, 1e6 * t[N / 2], 1e6 * t[(99 * N) / 100], 1e6 * t[(999 * N) / 1000],
-            1e6 * tc[(999 * N) / 1000], 1e6 * t[N - 1], (double)s_iter / N, (double)s_ref / N,
-            100.0 * (double)s_hits / N);
+            names[c], n_samp, 1e6 * t[n_samp / 2], 1e6 * t[(99 * n_samp) / 100],
+            1e6 * t[(999 * n_samp) / 1000], 1e6 * tc[(999 * n_samp) / 1000], 1e6 * t[n_samp - 1],
+            (double)s_iter / n_samp, (double)s_ref / n_samp, 100.0 * (double)s_hits / n_samp);
     }
     int nf, nr;
     mdl_engine_klu_counts(&g_e, &nf, &nr);

@@ -133,8 +133,8 @@ static void run_start_at(double mach, double starter_factor, double fuel_factor,
     assert_int_equal(mdl_engine_trans_init_windmill(&g_eng, 0.0, mach, 0.0, DT, &ti, &to, &st), 0);
     r->n2_0 = to.eng.n2_pct;
     r->n1_0 = to.eng.n1_pct;
-    start_sched_t s;
-    start_sched_init(&s, so.wf_kgps, so.n2_pct);
+    sim_start_sched_t s;
+    sim_start_sched_init(&s, so.wf_kgps, so.n2_pct);
     s.fuel_factor = fuel_factor;
     s.igniters_enabled = igniters;
     ti.malf.starter_torque_factor = starter_factor;
@@ -145,7 +145,7 @@ static void run_start_at(double mach, double starter_factor, double fuel_factor,
     long a0 = test_alloc_count();
     for (int k = 1; k <= n; ++k) {
         double t = k * DT;
-        start_sched_step(&s, t, &to, &ti);
+        sim_start_sched_step(&s, t, &to, &ti);
         int rc = mdl_engine_trans_step(&g_eng, &ti, DT, &to, &st);
         assert_true(rc >= 0);
         assert_true(finite_out(&to));
@@ -308,8 +308,8 @@ static void test_windmill_relight(void **state)
         assert_int_equal(
             mdl_engine_trans_init_windmill(&g_eng, 6000.0, machs[m], 0.0, DT, &ti, &to, &st), 0);
         double n2_wm = to.eng.n2_pct;
-        start_sched_t s;
-        start_sched_init(&s, so.wf_kgps, so.n2_pct);
+        sim_start_sched_t s;
+        sim_start_sched_init(&s, so.wf_kgps, so.n2_pct);
         s.starter_done = true; /* windmill relight: no starter */
         s.fuel_n2_pct = 0.0;
         s.ign_off_n2_pct = 100.0;
@@ -317,7 +317,7 @@ static void test_windmill_relight(void **state)
         int hits = 0;
         for (int k = 1; k <= 70 * 60; ++k) {
             double t = k * DT;
-            start_sched_step(&s, t, &to, &ti);
+            sim_start_sched_step(&s, t, &to, &ti);
             if (to.flame_on) {
                 ti.igniters = false;
             }
