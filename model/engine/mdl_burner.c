@@ -9,7 +9,13 @@
  * low inlet temperature: poor atomisation and evaporation at light-off and
  * during a start); theta_sub (data file burner.sub_idle_theta, default
  * 0.0125) puts f at 0.995 at SLS idle (theta/theta_des ~ 0.065) and at
- * 0.5-0.9 over a start from light-off (theta/theta_des ~ 0.01-0.03). */
+ * 0.5-0.9 over a start from light-off (theta/theta_des ~ 0.01-0.03).
+ * Atomisation (mdl_burner_atomisation): a pressure atomiser's drop size grows
+ * as the fuel pressure drop falls (SMD ~ dP^-0.4, dP ~ WF^2: Lefebvre,
+ * Atomization and Sprays), so at start fuel flows the spray evaporates and
+ * burns poorly: f_atom = 1 - exp(-WF / (frac WF_des)), burner.atomisation_wf_frac
+ * (default 0.008: 0.85 at the 0.02 kg/s light-off flow of the EJ200-class
+ * file, 0.998 at SLS idle, 1 at design). */
 #include <math.h>
 
 #include "mdl_engine_comp.h"
@@ -57,4 +63,13 @@ double mdl_burner_eta_oxygen_cap(const mdl_station_t *in, double wf_kgps, double
     double avail = MDL_GAS_FAR_STOICH * (in->w_kgps - fuel) - fuel;
     avail = avail > 0.0 ? avail : 0.0;
     return eta * wf_kgps > avail ? avail / wf_kgps : eta;
+}
+
+double mdl_burner_atomisation(const mdl_engine_t *e, double wf_kgps)
+{
+    double ref = e->data.burner_atom_frac * e->size.wf_des_kgps;
+    if (!(ref > 0.0)) {
+        return 1.0;
+    }
+    return wf_kgps > 0.0 ? 1.0 - exp(-wf_kgps / ref) : 0.0;
 }

@@ -44,6 +44,7 @@ void mdl_engine_data_defaults(mdl_engine_data_t *d)
     d->burner_load_exp = 1.0;
     d->eta_burner_min = 0.5;
     d->burner_theta_sub = 0.006;
+    d->burner_atom_frac = 0.008;
     d->eta_rh_des = 0.9;
     d->cd8 = 0.98;
     d->cfg = 0.98;

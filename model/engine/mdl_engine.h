@@ -98,6 +98,7 @@ typedef struct {
     double dp_bypass, dp_burner, dp_mixer, dp_rh_cold, dp_rh_hot;
     double eta_burner_des, burner_load_exp, eta_burner_min;
     double burner_theta_sub; /* sub-idle: theta / theta_des where eta is 63 % of its steady value */
+    double burner_atom_frac; /* atomisation: WF / WF_des where eta is 63 % of its value */
     double eta_rh_des;
     double eta_mech_hp, eta_mech_lp;
     double pw_offtake_des_w;

@@ -83,6 +83,8 @@ void mdl_hpc_eval(const mdl_engine_t *e, const mdl_station_t *in, double n2_rel,
                   mdl_hpc_res_t *r);
 
 /* ---- burner (mdl_burner.c) ---- */
+/* atomisation factor on the combustion efficiency at fuel flow wf (sub-idle) */
+double mdl_burner_atomisation(const mdl_engine_t *e, double wf_kgps);
 double mdl_burner_efficiency(const mdl_engine_t *e, const mdl_station_t *in);
 double mdl_burner_loading(const mdl_station_t *in);
 /* efficiency limited so that burnt fuel stays within the stream's oxygen */

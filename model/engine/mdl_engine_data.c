@@ -418,6 +418,7 @@ int mdl_engine_data_load(const char *path, mdl_engine_data_t *d, char *err, size
     num(&c, b, "loading_exponent", &d->burner_load_exp, 0, 5, 1);
     num(&c, b, "eta_min", &d->eta_burner_min, 0.05, 1, 1);
     num(&c, b, "sub_idle_theta", &d->burner_theta_sub, 0, 1, 1);
+    num(&c, b, "atomisation_wf_frac", &d->burner_atom_frac, 0, 0.2, 1);
     num(&c, b, "lhv_jpkg", &d->lhv_jpkg, 1e7, 1.5e8, 0);
     config_setting_t *rh = e ? group(&c, e, "reheat") : NULL;
     num(&c, rh, "eta", &d->eta_rh_des, 0.3, 1, 0);

@@ -281,6 +281,7 @@ static void blk_burn(mdl_engine_t *e, const double *x, double *r, mdl_engine_out
     mdl_station_t in = xst(x, T_3), out;
     double eta = mdl_burner_efficiency(e, &in);
     double wf = x[X_WF] > 0.0 ? x[X_WF] : 0.0;
+    eta *= mdl_burner_atomisation(e, wf);
     if (e->trans.active && !e->trans.flame_on) {
         eta = 0.0; /* unlit: the fuel passes unburnt */
     }

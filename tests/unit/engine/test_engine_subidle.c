@@ -310,7 +310,8 @@ static void test_windmill_relight(void **state)
         double n2_wm = to.eng.n2_pct;
         sim_start_sched_t s;
         sim_start_sched_init(&s, so.wf_kgps, so.n2_pct);
-        s.starter_done = true; /* windmill relight: no starter */
+        s.starter_done = true; /* windmill relight: no starter, so the relight */
+        s.wfp3_lo = s.wfp3_hi; /* schedule runs on the upper WF/P3 line throughout */
         s.fuel_n2_pct = 0.0;
         s.ign_off_n2_pct = 100.0;
         double t_lit = -1.0, t_idle = -1.0, tgt_max = 0.0;
