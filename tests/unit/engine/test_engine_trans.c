@@ -691,6 +691,10 @@ static void test_bad_transient_keys(void **state)
             "key 'engine.soakage.lpt': missing group");
     bad_key("recover_s = 0.4;", "recover_s = \"slow\";",
             "engine.surge.recover_s': must be a number");
+    bad_key("sub_idle_theta = 0.006", "sub_idle_theta = 2.0",
+            "key 'engine.burner.sub_idle_theta': value 2 outside");
+    bad_key("atomisation_wf_frac = 0.008", "atomisation_wf_frac = \"fine\"",
+            "engine.burner.atomisation_wf_frac': must be a number");
 }
 
 static void test_bad_inputs(void **state)
