@@ -73,3 +73,20 @@ double mdl_burner_atomisation(const mdl_engine_t *e, double wf_kgps)
     }
     return wf_kgps > 0.0 ? 1.0 - exp(-wf_kgps / ref) : 0.0;
 }
+
+/* Fuel carried by the gas stream: at sub-idle flows a fuel flow far above
+ * what the air can evaporate and carry (a wet, unlit or flooded combustor)
+ * collects and leaves through the combustor drain instead of entering the
+ * gas path.  Carried fuel = WF up to 80 % of FAR_CARRY_MAX * W3, then
+ * approaching FAR_CARRY_MAX * W3 smoothly (C1); FAR_CARRY_MAX = 0.1 (above
+ * stoichiometric: never reached idle and above, where FAR < 0.04). */
+#define FAR_CARRY_MAX 0.1
+
+double mdl_burner_fuel_carried(const mdl_station_t *in, double wf_kgps)
+{
+    double cap = FAR_CARRY_MAX * (in->w_kgps > 0.0 ? in->w_kgps : 0.0);
+    if (wf_kgps <= 0.8 * cap) {
+        return wf_kgps;
+    }
+    return cap - 0.2 * cap * exp(-(wf_kgps - 0.8 * cap) / (0.2 * cap));
+}

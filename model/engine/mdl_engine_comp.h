@@ -83,6 +83,8 @@ void mdl_hpc_eval(const mdl_engine_t *e, const mdl_station_t *in, double n2_rel,
                   mdl_hpc_res_t *r);
 
 /* ---- burner (mdl_burner.c) ---- */
+/* fuel flow the gas stream carries (the rest drains: flooded sub-idle combustor) */
+double mdl_burner_fuel_carried(const mdl_station_t *in, double wf_kgps);
 /* atomisation factor on the combustion efficiency at fuel flow wf (sub-idle) */
 double mdl_burner_atomisation(const mdl_engine_t *e, double wf_kgps);
 double mdl_burner_efficiency(const mdl_engine_t *e, const mdl_station_t *in);

@@ -285,8 +285,10 @@ static void blk_burn(mdl_engine_t *e, const double *x, double *r, mdl_engine_out
     if (e->trans.active && !e->trans.flame_on) {
         eta = 0.0; /* unlit: the fuel passes unburnt */
     }
-    eta = mdl_burner_eta_oxygen_cap(&in, wf, eta);
-    mdl_burner_kernel(&in, wf, eta, e->data.lhv_jpkg,
+    /* fuel beyond what the air flow can carry drains (sub-idle, mdl_burner.c) */
+    double wf_gas = mdl_burner_fuel_carried(&in, wf);
+    eta = mdl_burner_eta_oxygen_cap(&in, wf_gas, eta);
+    mdl_burner_kernel(&in, wf_gas, eta, e->data.lhv_jpkg,
                       mdl_duct_loss(e->data.dp_burner, e->size.wc3_des, &in), &out);
     double q = mdl_soak_heat_w(e, MDL_SOAK_BURNER, &out);
     if (q != 0.0) {

@@ -24,7 +24,9 @@
 #include "alloc_counter.h"
 
 /* Allocations are counted in the plain build only (ASan owns malloc). */
-#define COUNT_ALLOCS TEST_ALLOC_INTERPOSED
+#define COUNT_ALLOCS  TEST_ALLOC_INTERPOSED
+/* the sanitizer build runs fewer random sequences */
+#define SAN_STEPS_DIV (TEST_ALLOC_INTERPOSED ? 1 : 3)
 
 #define DT                (1.0 / 70.0)
 /* over-temperature limit of a start (TGT = T45, LP turbine entry) */
@@ -376,6 +378,67 @@ static void test_rundown_to_rest(void **state)
     assert_int_equal(g_eng.trans.stats.fallbacks - fb0, 0);
 }
 
+/* xorshift64* */
+static double urand(uint64_t *s)
+{
+    *s ^= *s >> 12;
+    *s ^= *s << 25;
+    *s ^= *s >> 27;
+    return (double)((*s * 2685821657736338717ULL) >> 11) * (1.0 / 9007199254740992.0);
+}
+
+/* seeded random sub-idle sequences: windmill points over alt 0-10 km, Mach
+ * 0.08-1.0, then random segments of 1-6 s with random starter, igniters,
+ * shut-off and fuel (0..0.25 kg/s, rate-limited): no NaN, speeds in range,
+ * the budget-hit fraction reported */
+static void test_random_subidle(void **state)
+{
+    (void)state;
+    uint64_t seed = 0x5eed5ULL;
+    long steps = 0, hits = 0, bad = 0, fb0 = 0, fb = 0, lit_steps = 0;
+    int n_seq = SAN_STEPS_DIV > 1 ? 4 : 12;
+    for (int q = 0; q < n_seq; ++q) {
+        double alt = 10000.0 * urand(&seed), mach = 0.08 + 0.92 * urand(&seed);
+        mdl_trans_in_t ti;
+        mdl_trans_out_t to;
+        mdl_solve_status_t st;
+        if (mdl_engine_trans_init_windmill(&g_eng, alt, mach, 0.0, DT, &ti, &to, &st) != 0) {
+            print_message("random: windmill init alt %.0f Mach %.2f: %s\n", alt, mach, st.message);
+            fail();
+        }
+        fb0 = g_eng.trans.stats.fallbacks;
+        double wf_target = 0.0, t_seg = 0.0;
+        for (int k = 0; k < 70 * 60; ++k) {
+            if (t_seg <= 0.0) {
+                t_seg = 1.0 + 5.0 * urand(&seed);
+                ti.starter_cmd = urand(&seed) < 0.4 ? 1.0 : 0.0;
+                ti.igniters = urand(&seed) < 0.5;
+                ti.hp_shutoff_open = urand(&seed) < 0.8;
+                wf_target = urand(&seed) < 0.3 ? 0.0 : 0.25 * urand(&seed);
+            }
+            t_seg -= DT;
+            double dwf = wf_target - ti.wf_kgps, lim = 0.05 * DT; /* 0.05 kg/s per s */
+            ti.wf_kgps += dwf > lim ? lim : (dwf < -lim ? -lim : dwf);
+            int rc = mdl_engine_trans_step(&g_eng, &ti, DT, &to, &st);
+            ++steps;
+            hits += rc == 1;
+            lit_steps += to.flame_on;
+            if (rc < 0 || !finite_out(&to) || to.eng.n2_pct < 0.0 || to.eng.n2_pct > 130.0 ||
+                to.eng.n1_pct < 0.0 || to.eng.n1_pct > 130.0) {
+                ++bad;
+            }
+        }
+        fb += g_eng.trans.stats.fallbacks - fb0;
+    }
+    print_message("random sub-idle: %ld steps in %d sequences, %ld bad, budget hit in %ld (%.2f "
+                  "%%), %ld held steps (fallbacks), burner lit in %.0f %% of the steps\n",
+                  steps, n_seq, bad, hits, 100.0 * (double)hits / (double)steps, fb,
+                  100.0 * (double)lit_steps / (double)steps);
+    assert_int_equal(bad, 0);
+    assert_true((double)hits / (double)steps < 0.02);
+    assert_true(fb <= steps / 1000); /* held (non-recovered) steps stay rare */
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -383,7 +446,7 @@ int main(void)
         cmocka_unit_test(test_start_from_rest),  cmocka_unit_test(test_start_no_igniters),
         cmocka_unit_test(test_start_hung),       cmocka_unit_test(test_start_hot),
         cmocka_unit_test(test_rundown_windmill), cmocka_unit_test(test_windmill_relight),
-        cmocka_unit_test(test_rundown_to_rest),
+        cmocka_unit_test(test_rundown_to_rest),  cmocka_unit_test(test_random_subidle),
     };
     return cmocka_run_group_tests(tests, setup, teardown);
 }
