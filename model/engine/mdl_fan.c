@@ -2,7 +2,10 @@
  * pressure ratio and efficiency; the core side (hub) differs by constant
  * factors fixed at the design point.  Closing the VIGV (positive angle from
  * the design setting) lowers corrected flow and pressure rise linearly and
- * efficiency quadratically, and moves the surge line with the pressure rise. */
+ * efficiency quadratically, and moves the surge line with the pressure rise.
+ * Off the tabulated map (below the lowest speed line, beyond the R-line range)
+ * the work comes from the torque-finite branch mdl_compressor_offmap
+ * (docs/engine.md, "Sub-idle and zero speed"). */
 #include <math.h>
 
 #include "mdl_engine_comp.h"
@@ -34,12 +37,12 @@ void mdl_fan_eval(const mdl_engine_t *e, const mdl_station_t *in, double n1_rel,
     b.w_kgps = in->w_kgps * bpr / (1.0 + bpr);
     double wb_virtual = b.w_kgps;
     if (bpr < 0.0) {
-        /* virtual flow W2 BPR - 0.1 W2_des BPR^2: C1 at 0, not shrinking with W2 */
-        wb_virtual = in->w_kgps * bpr - 0.1 * d->des_w2_kgps * bpr * bpr;
         /* BPR < 0: the core would draw more than the fan delivers (sub-idle
          * run-down, decelerating HP spool): the bypass closes like a check
-         * valve (mdl_bypass_flow_w); the unknown stays as a virtual flow that
-         * raises the bypass static pressure at the mixer */
+         * valve (mdl_bypass_flow_w); the unknown stays as a virtual flow,
+         * W2 BPR - 0.1 W2_des BPR^2 (C1 at 0, not shrinking with W2), that
+         * raises the bypass static pressure at the mixer (mdl_mixer.c) */
+        wb_virtual = in->w_kgps * bpr - 0.1 * d->des_w2_kgps * bpr * bpr;
         b.w_kgps = mdl_bypass_flow_w(wb_virtual);
         c.w_kgps = in->w_kgps - b.w_kgps;
     }
@@ -51,10 +54,10 @@ void mdl_fan_eval(const mdl_engine_t *e, const mdl_station_t *in, double n1_rel,
         mdl_map_lookup(&d->map_fan, s_ref, b_ref, &wr, &prr, &er);
         mdl_map_lookup(&d->map_fan, s_ref, rline > b_ref ? rline : b_ref, NULL, &prx, NULL);
         double k = spd > 0.0 ? spd / s_ref : 0.0, nu = wc / (wr * kw);
-        double pb = 1.0 + sc->s_pr * ((1.0 + (prr - 1.0) * kp) - 1.0);
+        double pb = 1.0 + sc->s_pr * (prr - 1.0) * kp;
         double eb = sc->s_eff * (er - d->vigv_deff_per_deg2 * dv * dv);
         double pc = 1.0 + e->size.fan_core_kpr * (pb - 1.0), ec = e->size.fan_core_keff * eb;
-        double xb = 1.0 + sc->s_pr * ((1.0 + (prx - 1.0) * kp) - 1.0);
+        double xb = 1.0 + sc->s_pr * (prx - 1.0) * kp;
         double xc = 1.0 + e->size.fan_core_kpr * (xb - 1.0);
         double dhb, dhc;
         r->pr_byp = mdl_compressor_offmap(&b, pb, eb, xb, k, nu, &dhb);

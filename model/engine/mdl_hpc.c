@@ -1,4 +1,6 @@
-/* HP compressor with customer bleed and turbine cooling-air offtakes. */
+/* HP compressor with customer bleed and turbine cooling-air offtakes.  Off the
+ * tabulated map the work comes from mdl_compressor_offmap (docs/engine.md,
+ * "Sub-idle and zero speed"). */
 #include <math.h>
 
 #include "mdl_engine_comp.h"
