@@ -257,10 +257,12 @@ typedef struct {
     bool flame_on, starter_engaged;
     int surge_phase; /* 0 none, 1 collapse, 2 recovery, 3 locked stall */
     int surge_count; /* surge events since init */
+    bool at_rest;    /* spools stopped, no flow driver: the rest regime (docs/engine.md) */
 } mdl_trans_out_t;
 
 typedef struct {
     long steps, budget_hits, refreshes, iterations, passes, fallbacks, retries;
+    long rest_steps; /* steps taken in the rest regime (no matching solve) */
     int last_iterations, last_refreshes;
     double last_resid;
 } mdl_trans_stats_t;
@@ -288,6 +290,9 @@ typedef struct {
     /* surge event model (mdl_surge.c) */
     int surge_phase, surge_count, surge_recent;
     double surge_t_s, surge_wf_kgps, surge_dw, surge_deff, last_hpc_sm_pct;
+    /* rest regime: matched state at entry and the stopping spool speeds */
+    bool at_rest;
+    double x_rest[MDL_NX_MAX], n_rest_rel[2];
     mdl_trans_stats_t stats;
 } mdl_trans_state_t;
 

@@ -78,6 +78,7 @@ struct mdl_solver {
     klu_numeric *num;
     klu_common common;
     double xs[NX], lo[NX], hi[NX], maxstep[NX];
+    double lo_beta_steady[2], lo_beta_trans[2]; /* turbine PR floors (HPT, LPT), see set_bounds */
     double r[NX], rt[NX], dx[NX], xt[NX];
     double jdx[NX], rown[NX];
     int perm[NX], iperm[NX]; /* residual row -> matrix row (and back) */
@@ -756,9 +757,20 @@ static void set_bounds(mdl_engine_t *e, struct mdl_solver *s)
     s->lo[X_RH] = mdl_map_beta_min(&d->map_hpc) - MDL_MAP_RLINE_STALL;
     s->hi[X_RH] = mdl_map_beta_max(&d->map_hpc) + 2.0;
     s->maxstep[X_RF] = s->maxstep[X_RH] = 0.3;
-    s->lo[X_BH] = 1.0 + 1e-5 / e->size.sc_hpt.s_pr;
+    /* turbine pressure ratio floor: PR 1 + 1e-5 for powered (steady) points;
+     * the transient goes down to PR 1 + 1e-9, where the flow of a spool at
+     * rest (a few g/s at Mach 0) still has a matching pressure drop (with
+     * 1e-5 the floor forced a flow above it: lpt.flow residual ~5e-4 at every
+     * step at rest).  Steady points keep 1e-5: cold Newton iterates clipped
+     * there do not reach the ill-conditioned PR ~ 1 corner (with 1e-9 some
+     * cold points needed a KLU re-pivot). newton_core picks the pair. */
+    s->lo_beta_steady[0] = 1.0 + 1e-5 / e->size.sc_hpt.s_pr;
+    s->lo_beta_steady[1] = 1.0 + 1e-5 / e->size.sc_lpt.s_pr;
+    s->lo_beta_trans[0] = 1.0 + 1e-9 / e->size.sc_hpt.s_pr;
+    s->lo_beta_trans[1] = 1.0 + 1e-9 / e->size.sc_lpt.s_pr;
+    s->lo[X_BH] = s->lo_beta_steady[0];
     s->hi[X_BH] = mdl_map_beta_max(&d->map_hpt) * 1.5;
-    s->lo[X_BL] = 1.0 + 1e-5 / e->size.sc_lpt.s_pr;
+    s->lo[X_BL] = s->lo_beta_steady[1];
     s->hi[X_BL] = mdl_map_beta_max(&d->map_lpt) * 1.5;
     s->maxstep[X_BH] = s->maxstep[X_BL] = 0.6;
     s->lo[X_WF] = 0.0;
@@ -981,6 +993,9 @@ static int newton_core(mdl_engine_t *e, double *x, int max_iter, double tol, boo
     struct mdl_solver *s = e->solver;
     int passes_x100 = 0;
     memset(st, 0, sizeof *st);
+    const double *lob = e->trans.active ? s->lo_beta_trans : s->lo_beta_steady;
+    s->lo[X_BH] = lob[0];
+    s->lo[X_BL] = lob[1];
     for (int i = 0; i < NX; ++i) {
         if (x[i] < s->lo[i]) {
             x[i] = s->lo[i];

@@ -55,6 +55,7 @@ static void fill_out(mdl_engine_t *e, const double *x, double dt_s, bool evaluat
     out->flame_on = t->flame_on;
     out->surge_phase = t->surge_phase;
     out->surge_count = t->surge_count;
+    out->at_rest = t->at_rest;
     t->last_hpc_sm_pct = out->eng.hpc_sm_pct;
     out->starter_engaged = t->pw_starter_w > 0.0;
 }
@@ -129,6 +130,20 @@ int mdl_engine_trans_init(mdl_engine_t *e, const mdl_engine_in_t *steady_in, dou
         out->t_metal_k[k] = t->t_metal_k[k];
     }
     return 0;
+}
+
+/* metal temperatures advanced over the step behind the step's gas temperatures */
+static void soak_advance(mdl_engine_t *e, mdl_trans_out_t *out, double dt_s)
+{
+    mdl_trans_state_t *t = &e->trans;
+    for (int k = 0; k < MDL_SOAK_N; ++k) {
+        const mdl_station_t *g = soak_gas(&out->eng, k);
+        double tm = mdl_soak_update(e, k, t->t_metal_k[k], g, dt_s);
+        out->q_soak_w[k] = mdl_soak_heat_w(e, k, g);
+        out->dt_metal_k_per_s[k] = (tm - t->t_metal_k[k]) / dt_s;
+        t->t_metal_k[k] = tm;
+        out->t_metal_k[k] = tm;
+    }
 }
 
 /* burner ignition and extinction, decided at the start of the step on the
@@ -228,20 +243,116 @@ static int step_core(mdl_engine_t *e, const mdl_trans_in_t *in, double dt_s, int
         t->stats.budget_hits++;
     }
     fill_out(e, x, dt_s, finite && rc == 0, out);
-    for (int k = 0; k < MDL_SOAK_N; ++k) {
-        const mdl_station_t *g = soak_gas(&out->eng, k);
-        double tm = mdl_soak_update(e, k, t->t_metal_k[k], g, dt_s);
-        out->q_soak_w[k] = mdl_soak_heat_w(e, k, g);
-        out->dt_metal_k_per_s[k] = (tm - t->t_metal_k[k]) / dt_s;
-        t->t_metal_k[k] = tm;
-        out->t_metal_k[k] = tm;
-    }
+    soak_advance(e, out, dt_s);
     memcpy(t->x_prev, t->x, sizeof(double) * NX);
     memcpy(t->x, x, sizeof(double) * NX);
     t->n1_old_rel = x[X_N1];
     t->n2_old_rel = x[X_N2];
     t->dt_prev_s = finite ? dt_s : 0.0; /* no extrapolation across a held step */
     return rc == 0 ? 0 : 1;
+}
+
+/* ----- rest regime -----
+ * With the spools below 1 % speed and nothing driving a flow (no ram: Mach
+ * below 0.05, starter off, no flame) every flow, torque and pressure
+ * difference of the matching problem tends to zero: the system degenerates
+ * (the torn flows, turbine pressure ratios and map coordinates lose their
+ * sensitivity, and near 0.01 % speed the iterates leave the solver's
+ * bounds).  There the model takes the engine as at rest: the gas path is
+ * held at the last matched state (flows of a few 10 g/s, ambient
+ * temperatures and pressures), the spools stop under bearing friction
+ * (constant deceleration MDL_REST_DECEL_REL_PER_S, Coulomb friction), no
+ * Newton solve is made, and the metal temperatures keep cooling towards the
+ * held gas temperatures.  Any driver (starter, Mach >= 0.05) ends the
+ * regime: the matching restarts from the held state, whose Jacobian is
+ * still the carried one.  At Mach 0.08 (the paper's case) the windmill is
+ * matched normally (N1 ~1 %, N2 ~0.3 %). */
+#define MDL_REST_N_REL           0.01
+#define MDL_REST_MACH            0.05
+#define MDL_REST_DECEL_REL_PER_S 0.01
+
+static bool rest_driven(const mdl_trans_state_t *t, const mdl_trans_in_t *in)
+{
+    return in->starter_cmd > 0.0 || in->mach >= MDL_REST_MACH || t->flame_on;
+}
+
+static void rest_enter_maybe(mdl_engine_t *e, const mdl_trans_in_t *in, int rc)
+{
+    mdl_trans_state_t *t = &e->trans;
+    if (rc == 0 && !t->at_rest && t->x[X_N1] < MDL_REST_N_REL && t->x[X_N2] < MDL_REST_N_REL &&
+        !rest_driven(t, in)) {
+        t->at_rest = true;
+        memcpy(t->x_rest, t->x, sizeof t->x_rest);
+        t->n_rest_rel[0] = t->x[X_N1];
+        t->n_rest_rel[1] = t->x[X_N2];
+    }
+}
+
+static void rest_leave(mdl_engine_t *e)
+{
+    mdl_trans_state_t *t = &e->trans;
+    t->at_rest = false;
+    memcpy(t->x, t->x_rest, sizeof t->x);
+    memcpy(t->x_prev, t->x_rest, sizeof t->x_prev);
+    t->n1_old_rel = t->x[X_N1];
+    t->n2_old_rel = t->x[X_N2];
+    t->dt_prev_s = 0.0; /* no extrapolation from the held state */
+}
+
+static void scale_speed(double f, double *rpm, double *pct, double *pct_c)
+{
+    *rpm *= f;
+    *pct *= f;
+    *pct_c *= f;
+}
+
+static int rest_step(mdl_engine_t *e, const mdl_trans_in_t *in, double dt_s, mdl_trans_out_t *out,
+                     mdl_solve_status_t *st)
+{
+    mdl_trans_state_t *t = &e->trans;
+    const mdl_engine_data_t *d = &e->data;
+    mdl_engine_in_t op;
+    op_of(e, in, &op);
+    flame_logic(e, in, op.wf_kgps); /* below the ignition speed: stays unlit */
+    t->in = *in;
+    t->dt_s = dt_s;
+    mdl_engine_set_boundary(e, &op);
+    double n_old[2] = {t->n_rest_rel[0], t->n_rest_rel[1]};
+    for (int k = 0; k < 2; ++k) {
+        double n = t->n_rest_rel[k] - MDL_REST_DECEL_REL_PER_S * dt_s;
+        t->n_rest_rel[k] = n > 0.0 ? n : 0.0;
+    }
+    t->n1_old_rel = t->x_rest[X_N1];
+    t->n2_old_rel = t->x_rest[X_N2];
+    fill_out(e, t->x_rest, dt_s, false, out);
+    double f1 = t->x_rest[X_N1] > 0.0 ? t->n_rest_rel[0] / t->x_rest[X_N1] : 0.0;
+    double f2 = t->x_rest[X_N2] > 0.0 ? t->n_rest_rel[1] / t->x_rest[X_N2] : 0.0;
+    scale_speed(f1, &out->eng.n1_rpm, &out->eng.n1_pct, &out->eng.n1c_pct);
+    scale_speed(f2, &out->eng.n2_rpm, &out->eng.n2_pct, &out->eng.n2c_pct);
+    /* the held flows (a few 10 g/s at entry) stop with the spools */
+    double fw = f1 > f2 ? f1 : f2;
+    for (int k = 0; k < MDL_ST_COUNT; ++k) {
+        out->eng.st[k].w_kgps *= fw;
+    }
+    out->eng.fg_n *= fw;
+    out->eng.ram_drag_n *= fw;
+    out->eng.fn_n *= fw;
+    out->eng.fan_wc_kgps *= fw;
+    out->eng.hpc_wc_kgps *= fw;
+    out->dn1_rpm_per_s = (t->n_rest_rel[0] - n_old[0]) * d->des_n1_rpm / dt_s;
+    out->dn2_rpm_per_s = (t->n_rest_rel[1] - n_old[1]) * d->des_n2_rpm / dt_s;
+    out->pw_starter_w = 0.0;
+    out->starter_engaged = false;
+    out->at_rest = true;
+    soak_advance(e, out, dt_s);
+    memset(st, 0, sizeof *st);
+    st->converged = true;
+    t->stats.steps++;
+    t->stats.rest_steps++;
+    t->stats.last_iterations = 0;
+    t->stats.last_refreshes = 0;
+    t->stats.last_resid = 0.0;
+    return 0;
 }
 
 int mdl_engine_trans_step(mdl_engine_t *e, const mdl_trans_in_t *in, double dt_s,
@@ -264,7 +375,15 @@ int mdl_engine_trans_step(mdl_engine_t *e, const mdl_trans_in_t *in, double dt_s
                  !(dt_s > 0.0 && dt_s <= 0.1) ? "dt_s" : "starter_cmd");
         return -2;
     }
-    return step_core(e, in, dt_s, t->max_iter, out, st);
+    if (t->at_rest) {
+        if (!rest_driven(t, in)) {
+            return rest_step(e, in, dt_s, out, st);
+        }
+        rest_leave(e);
+    }
+    int rc = step_core(e, in, dt_s, t->max_iter, out, st);
+    rest_enter_maybe(e, in, rc);
+    return rc;
 }
 
 /* Steady windmill (fuel off, flame off, starter off) as a transient start
@@ -372,5 +491,7 @@ int mdl_engine_trans_init_windmill(mdl_engine_t *e, double alt_m, double mach, d
     out->dn1_rpm_per_s = 0.0;
     out->dn2_rpm_per_s = 0.0;
     st->converged = true;
+    rest_enter_maybe(e, tin, 0); /* Mach < 0.05: the run-down ends at rest */
+    out->at_rest = t->at_rest;
     return 0;
 }

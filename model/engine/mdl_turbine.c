@@ -53,8 +53,8 @@ void mdl_turbine_eval(const mdl_engine_t *e, bool hp, const mdl_station_t *in,
     double spd = np * sc->s_speed;
     double wp, eff;
     r->pr = 1.0 + sc->s_pr * (beta - 1.0);
-    if (r->pr < 1.000001) {
-        r->pr = 1.000001;
+    if (r->pr < 1.0 + 1e-10) {
+        r->pr = 1.0 + 1e-10;
     }
     double b0 = m->beta[0];
     if (beta < b0) {

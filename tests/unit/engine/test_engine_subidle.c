@@ -378,6 +378,73 @@ static void test_rundown_to_rest(void **state)
     assert_int_equal(g_eng.trans.stats.fallbacks - fb0, 0);
 }
 
+/* ground shut-down at Mach 0: fuel cut at idle, run-down into the rest
+ * regime (spools stopped, no Newton solve, no budget hit), held there for
+ * two minutes, then a normal start from rest reaches idle */
+static void test_ground_shutdown_restart(void **state)
+{
+    (void)state;
+    mdl_engine_in_t in;
+    memset(&in, 0, sizeof in);
+    in.mode = MDL_MODE_PLA;
+    in.pla_deg = g_data.sched.pla_idle_deg;
+    mdl_engine_out_t so;
+    mdl_trans_in_t ti;
+    mdl_trans_out_t to;
+    mdl_solve_status_t st;
+    assert_int_equal(mdl_engine_solve_steady(&g_eng, &in, false, &so, &st), 0);
+    assert_int_equal(mdl_engine_trans_init(&g_eng, &in, DT, &ti, &to, &st), 0);
+    ti.hp_shutoff_open = false;
+    double t_rest = -1.0, n2_prev = to.eng.n2_pct;
+    long hits_rundown = 0, hits_rest = 0;
+    bool monotonic = true;
+    for (int k = 1; k <= 70 * 200; ++k) {
+        int rc = mdl_engine_trans_step(&g_eng, &ti, DT, &to, &st);
+        assert_true(rc >= 0 && finite_out(&to));
+        monotonic = monotonic && to.eng.n2_pct <= n2_prev + 1e-9;
+        n2_prev = to.eng.n2_pct;
+        if (t_rest < 0.0) {
+            hits_rundown += rc;
+            if (to.at_rest) {
+                t_rest = k * DT;
+            }
+        } else {
+            hits_rest += rc;
+            assert_true(to.at_rest);
+        }
+    }
+    print_message("ground shut-down Mach 0: at rest after %.1f s (run-down budget hits %ld), "
+                  "held to 200 s: N1 %.3f %% N2 %.3f %% W2 %.4f kg/s FN %.2f N, budget hits "
+                  "at rest %ld, metal (burner) %.0f K\n",
+                  t_rest, hits_rundown, to.eng.n1_pct, to.eng.n2_pct, to.eng.st[MDL_ST_2].w_kgps,
+                  to.eng.fn_n, hits_rest, to.t_metal_k[MDL_SOAK_BURNER]);
+    assert_true(t_rest > 20.0 && t_rest < 120.0); /* a spool run-down takes a minute */
+    assert_true(monotonic);
+    assert_int_equal(hits_rest, 0);
+    assert_true(to.eng.n1_pct == 0.0 && to.eng.n2_pct == 0.0);
+    assert_true(fabs(to.eng.fn_n) < 1.0);
+    assert_true(hits_rundown < 300);
+    /* restart from rest */
+    sim_start_sched_t s;
+    sim_start_sched_init(&s, so.wf_kgps, so.n2_pct);
+    double t_lit = -1.0, t_idle = -1.0;
+    int hits = 0;
+    for (int k = 1; k <= 70 * 60; ++k) {
+        sim_start_sched_step(&s, k * DT, &to, &ti);
+        int rc = mdl_engine_trans_step(&g_eng, &ti, DT, &to, &st);
+        assert_true(rc >= 0 && finite_out(&to));
+        hits += rc;
+        t_lit = t_lit < 0.0 && to.flame_on ? k * DT : t_lit;
+        t_idle = t_idle < 0.0 && to.eng.n2_pct >= so.n2_pct - 1.0 ? k * DT : t_idle;
+    }
+    print_message("restart from rest: light-off %.1f s, idle at %.1f s, budget hits %d\n", t_lit,
+                  t_idle, hits);
+    assert_false(to.at_rest);
+    assert_true(t_lit > 0.0);
+    assert_true(t_idle >= 20.0 && t_idle <= 60.0);
+    assert_true(hits < 30);
+}
+
 /* xorshift64* */
 static double urand(uint64_t *s)
 {
@@ -446,7 +513,8 @@ int main(void)
         cmocka_unit_test(test_start_from_rest),  cmocka_unit_test(test_start_no_igniters),
         cmocka_unit_test(test_start_hung),       cmocka_unit_test(test_start_hot),
         cmocka_unit_test(test_rundown_windmill), cmocka_unit_test(test_windmill_relight),
-        cmocka_unit_test(test_rundown_to_rest),  cmocka_unit_test(test_random_subidle),
+        cmocka_unit_test(test_rundown_to_rest),  cmocka_unit_test(test_ground_shutdown_restart),
+        cmocka_unit_test(test_random_subidle),
     };
     return cmocka_run_group_tests(tests, setup, teardown);
 }
