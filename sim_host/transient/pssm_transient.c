@@ -5,7 +5,7 @@
  *
  * fig6: the paper's Figure 6 sequence: windmill (Mach 0.08), start (air
  * starter, igniters, start fuel schedule: start_sched.h), idle, slam to max
- * reheat, hold, chop to idle, shut-down (HP shut-off closed) and run-down
+ * reheat, hold, shut-down from max reheat (HP shut-off closed) and run-down
  * towards the windmill.  The actuator demands come from a minimal stand-in
  * for the DECU (documented in docs/engine.md): the start schedule and its
  * idle governor until the slam, then fuel under a WF/P3 acceleration and deceleration
@@ -89,7 +89,9 @@ static void demand(const pts_t *p, const mdl_engine_out_t *o, bool up, double dt
 static int fig6(const char *dir, double hz, double mach)
 {
     const double alt = 0.0, dt = 1.0 / hz;
-    const double t_start = 5.0, t_slam = 70.0, t_chop = 85.0, t_cut = 100.0, t_end = 150.0;
+    /* the paper's Fig. 6 timeline (docs/REFERENCE: 0-10 s windmill, start at 10 s,
+     * idle, slam at 50 s, max reheat to 60 s, shut-down at 60 s, run-down to 120 s) */
+    const double t_start = 10.0, t_slam = 50.0, t_chop = 60.0, t_cut = 60.0, t_end = 120.0;
     pts_t p;
     mdl_engine_in_t in;
     mdl_solve_status_t st;
@@ -127,7 +129,7 @@ static int fig6(const char *dir, double hz, double mach)
     }
     fprintf(csv, "t_s,n1_pct,n2_pct,fn_kn,wf_kgps,wfr_kgps,a8_m2,tbt_k,hpc_sm_pct,flame,iter,"
                  "converged,tgt_k,starter\n");
-    double t_rh = -1.0, t95 = -1.0, t_left = -1.0;
+    double t_rh = -1.0, fn_top = 0.0, t_left = -1.0;
     long n = 0, hits = 0;
     int bad_run = 0;
     for (long k = 1; (double)k * dt <= t_end + 1e-9; ++k) {
@@ -169,8 +171,8 @@ static int fig6(const char *dir, double hz, double mach)
             t_left = t;
             break;
         }
-        if (t95 < 0.0 && t > t_slam && to.eng.fn_n > 0.95 * p.rh.fn_n) {
-            t95 = t - t_slam;
+        if (t > t_slam && t < t_chop && to.eng.fn_n > fn_top) {
+            fn_top = to.eng.fn_n;
         }
         fprintf(csv, "%.4f,%.3f,%.3f,%.4f,%.4f,%.4f,%.4f,%.1f,%.2f,%d,%d,%d,%.1f,%d\n", t,
                 to.eng.n1_pct, to.eng.n2_pct, to.eng.fn_n / 1e3,
@@ -182,11 +184,11 @@ static int fig6(const char *dir, double hz, double mach)
     printf("fig6: Mach %.2f SLS, %g Hz: windmill N2 %.2f %%; start at %.0f s: light-off at "
            "%.2f s, idle (N2 within 1 %%) at %.1f s, peak TGT %.0f K\n",
            mach, hz, n2_windmill, t_start, t_lit, t_idle, tgt_start);
-    printf("fig6: idle N2 %.1f %%, FN %.2f kN; slam at %.0f s: 95 %% of "
-           "max reheat (%.1f kN) after %.2f s; chop at %.0f s; fuel shut-off at %.0f s; N2 at "
+    printf("fig6: idle N2 %.1f %%, FN %.2f kN; slam at %.0f s: max FN %.1f kN by %.0f s (steady "
+           "max reheat %.1f kN: the hot section is still soaking); shut-down at %.0f s; N2 at "
            "%.0f s %.1f %%\n",
-           p.idle.n2_pct, p.idle.fn_n / 1e3, t_slam, p.rh.fn_n / 1e3, t95, t_chop, t_cut, t_end,
-           to.eng.n2_pct);
+           p.idle.n2_pct, p.idle.fn_n / 1e3, t_slam, fn_top / 1e3, t_chop, p.rh.fn_n / 1e3, t_cut,
+           t_end, to.eng.n2_pct);
     printf("fig6: %ld steps, %ld over the iteration budget (%.2f %%)\n", n, hits,
            100.0 * (double)hits / (double)n);
     if (t_left > 0.0) {
@@ -205,7 +207,7 @@ static int fig6(const char *dir, double hz, double mach)
             "set output '%s/fig6.png'\n"
             "set datafile separator ','\n"
             "set title 'PSSM %s transient, Mach %.2f SLS ISA, %g Hz, open loop "
-            "(windmill, start, idle, slam to max reheat, chop, fuel shut-off, run-down)'\n"
+            "(windmill, start, idle, slam to max reheat, shut-down, run-down)'\n"
             "set xlabel 'time (s)'\nset ylabel 'N2 (%%)'\nset y2label 'net thrust (kN)'\n"
             "set ytics nomirror\nset y2tics\nset grid\nset key bottom center\n"
             "set yrange [0:110]\nset y2range [-10:100]\n"

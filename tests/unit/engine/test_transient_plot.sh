@@ -1,12 +1,12 @@
 #!/bin/sh
 # pssm_transient script test: the paper's Fig. 6 sequence run open loop on the
-# model (windmill, start, idle, slam to max reheat, chop, shut-off, run-down);
+# model (windmill, start, idle, slam to max reheat, shut-down, run-down);
 # CSV + PNG kept under $PSSM_BUILD/artifacts/engine/.
 # Checks the physics in the CSV: Mach 0.08 windmill near zero N2, light-off
 # within 10 s, idle 20-60 s after the start with TGT below 950 K, idle held,
-# slam reaches 90 % of its thrust in 1.5-5 s with N2 monotonic, chop returns
-# towards idle, fuel shut-off extinguishes the burner and the spools run down
-# towards rest; more than 99 % of the steps converged.
+# slam reaches 90 % of its thrust in 1.5-5 s with N2 monotonic, the shut-down
+# from max reheat extinguishes the burner and the spools run down towards
+# rest; more than 99 % of the steps converged.
 set -eu
 ROOT=${PSSM_ROOT:-$(pwd)}
 BUILD=${PSSM_BUILD:-$ROOT/build}
@@ -24,8 +24,10 @@ import csv, sys
 rows = [{k: float(v) for k, v in r.items()} for r in csv.DictReader(open(sys.argv[1]))]
 def at(t):
     return min(rows, key=lambda r: abs(r["t_s"] - t))
-T_START, T_SLAM, T_CHOP, T_CUT = 5.0, 70.0, 85.0, 100.0
-wm, idle, top, chop, end = at(4.9), at(69.9), at(84.9), at(99.9), rows[-1]
+# the paper's Fig. 6 timeline: windmill 0-10 s, start at 10 s, idle, slam at 50 s,
+# max reheat to 60 s, shut-down at 60 s, run-down to 120 s
+T_START, T_SLAM, T_CUT = 10.0, 50.0, 60.0
+wm, idle, top, end = at(9.9), at(49.9), at(59.9), rows[-1]
 # windmill at Mach 0.08: N2 near zero, no flame, converged
 assert wm["n2_pct"] < 2.0 and wm["flame"] == 0 and wm["converged"] == 1, wm
 # start: light-off within 10 s of the start, idle 20-60 s after it, TGT below 950 K
@@ -44,10 +46,13 @@ slam = [r for r in rows if T_SLAM <= r["t_s"] <= T_SLAM + 4.0]
 assert all(b["n2_pct"] >= a["n2_pct"] - 0.05 for a, b in zip(slam, slam[1:])), "N2 not monotonic"
 t90 = next(r["t_s"] for r in rows if r["t_s"] > T_SLAM and r["fn_kn"] > 0.9 * top["fn_kn"])
 assert 1.5 < t90 - T_SLAM < 5.0, t90
-assert chop["n2_pct"] < idle["n2_pct"] + 4.0 and chop["fn_kn"] < 5.0, chop
-# shut-off: flame out, run-down towards the Mach 0.08 windmill (near rest)
-assert end["t_s"] > 149.0 and end["flame"] == 0 and end["n2_pct"] < 10.0, end
-assert all(r["flame"] == 0 for r in rows if r["t_s"] > T_CUT + 0.1)
+# shut-down from max reheat: no fuel, flame out at once, N2 falls monotonically
+# towards the Mach 0.08 windmill (near rest) by the end of the run
+assert end["t_s"] > 119.0 and end["flame"] == 0 and end["n2_pct"] < 10.0, end
+down = [r for r in rows if r["t_s"] > T_CUT + 0.1]
+assert all(r["flame"] == 0 and r["wf_kgps"] == 0 and r["wfr_kgps"] == 0 for r in down)
+assert all(b["n2_pct"] <= a["n2_pct"] + 1e-3 for a, b in zip(down, down[1:])), "run-down N2 rises"
+assert at(T_CUT + 10.0)["n2_pct"] < 0.8 * top["n2_pct"]
 conv = sum(r["converged"] for r in rows) / len(rows)
 assert conv > 0.99, conv
 print("fig6 ok: light-off %.2f s, idle %.1f s after start, start TGT %.0f K, t90 %.2f s, "
