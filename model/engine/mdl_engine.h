@@ -237,6 +237,8 @@ typedef struct {
     double hpc_eff_delta;         /* HPC efficiency change (e.g. -0.03) */
     double hpc_flow_delta;        /* HPC flow capacity change (e.g. -0.03) */
     bool force_surge;             /* start an HPC surge event now */
+    double cooling_factor;        /* 0: nominal; else multiplies the turbine cooling air
+                                     (flows to HPT/LPT and blade cooling effectiveness) */
 } mdl_malf_t;
 
 typedef struct {

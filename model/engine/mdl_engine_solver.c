@@ -304,7 +304,12 @@ static void blk_burn(mdl_engine_t *e, const double *x, double *r, mdl_engine_out
 
 static double tbt_of(const mdl_engine_t *e, const mdl_station_t *t41, const mdl_station_t *c1)
 {
-    return t41->tt_k - e->data.tbt_cool_eff * (t41->tt_k - c1->tt_k);
+    double eps = e->data.tbt_cool_eff;
+    double cf = e->trans.active ? e->trans.in.malf.cooling_factor : 0.0;
+    if (cf > 0.0) { /* weak cooling: effectiveness falls with the coolant flow (assumed linear) */
+        eps *= cf < 1.0 ? cf : 1.0;
+    }
+    return t41->tt_k - eps * (t41->tt_k - c1->tt_k);
 }
 
 static void blk_hpt(mdl_engine_t *e, const double *x, double *r, mdl_engine_out_t *o)

@@ -10,6 +10,7 @@
  * Zero allocations per step.  docs/engine.md, "Transient mode".
  */
 #include <math.h>
+#include <stddef.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -355,6 +356,32 @@ static int rest_step(mdl_engine_t *e, const mdl_trans_in_t *in, double dt_s, mdl
     return 0;
 }
 
+/* malfunction values outside their meaning are refused by name (NaN too) */
+static int malf_check(const mdl_malf_t *m, mdl_solve_status_t *st)
+{
+    static const struct {
+        const char *name;
+        size_t off;
+        double lo, hi;
+    } lim[] = {
+        {"malf.starter_torque_factor", offsetof(mdl_malf_t, starter_torque_factor), 0.0, 2.0},
+        {"malf.hpc_eff_delta", offsetof(mdl_malf_t, hpc_eff_delta), -0.3, 0.05},
+        {"malf.hpc_flow_delta", offsetof(mdl_malf_t, hpc_flow_delta), -0.3, 0.1},
+        {"malf.cooling_factor", offsetof(mdl_malf_t, cooling_factor), 0.0, 2.0},
+    };
+    for (size_t i = 0; i < sizeof lim / sizeof lim[0]; ++i) {
+        double v;
+        memcpy(&v, (const char *)m + lim[i].off, sizeof v);
+        if (!(v >= lim[i].lo && v <= lim[i].hi)) {
+            memset(st, 0, sizeof *st);
+            snprintf(st->message, sizeof st->message, "input %s = %g outside [%g, %g]", lim[i].name,
+                     v, lim[i].lo, lim[i].hi);
+            return -1;
+        }
+    }
+    return 0;
+}
+
 int mdl_engine_trans_step(mdl_engine_t *e, const mdl_trans_in_t *in, double dt_s,
                           mdl_trans_out_t *out, mdl_solve_status_t *st)
 {
@@ -367,6 +394,9 @@ int mdl_engine_trans_step(mdl_engine_t *e, const mdl_trans_in_t *in, double dt_s
         return -2;
     }
     if (mdl_engine_check_inputs(e, &op, st) != 0) {
+        return -2;
+    }
+    if (malf_check(&in->malf, st) != 0) {
         return -2;
     }
     if (!(dt_s > 0.0 && dt_s <= 0.1) || !(in->starter_cmd >= 0.0 && in->starter_cmd <= 1.0)) {

@@ -23,6 +23,20 @@ void mdl_hpc_eval(const mdl_engine_t *e, const mdl_station_t *in, double n2_rel,
     r->wmap_kgps = r->wc_kgps * (in->pt_pa / 101325.0) / sqrt(in->tt_k / 288.15);
     double pr_surge = 1.0 + sc->s_pr * (prs - 1.0);
     double deff = e->trans.active ? e->trans.in.malf.hpc_eff_delta + e->trans.surge_deff : 0.0;
+    /* malfunction hook: weak turbine cooling (blocked or leaking cooling air):
+     * the cooling offtakes to the turbines scale, the rest is unchanged */
+    const mdl_bleed_def_t *bl = d->bleeds;
+    mdl_bleed_def_t bl_malf[MDL_MAX_BLEEDS];
+    double cf = e->trans.active ? e->trans.in.malf.cooling_factor : 0.0;
+    if (cf > 0.0) {
+        for (int i = 0; i < d->n_bleeds; ++i) {
+            bl_malf[i] = d->bleeds[i];
+            if (bl_malf[i].dest != MDL_BLEED_OVERBOARD) {
+                bl_malf[i].frac *= cf;
+            }
+        }
+        bl = bl_malf;
+    }
     double s_ref, b_ref;
     if (mdl_map_offmap_ref(&d->map_hpc, spd, rline, &s_ref, &b_ref)) {
         /* off the tabulated map: torque-finite work branch (mdl_compressor_offmap) */
@@ -34,8 +48,7 @@ void mdl_hpc_eval(const mdl_engine_t *e, const mdl_station_t *in, double n2_rel,
         r->pr = mdl_compressor_offmap(in, 1.0 + sc->s_pr * (prr - 1.0), r->eff,
                                       1.0 + sc->s_pr * (prx - 1.0), k, nu, &dh);
         r->sm_pct = 100.0 * ((pr_surge / r->pr) * (wc / wcs) - 1.0);
-        r->pw_w =
-            mdl_compressor_kernel_dh(in, r->pr, dh, d->n_bleeds, d->bleeds, &r->out, r->bleed);
+        r->pw_w = mdl_compressor_kernel_dh(in, r->pr, dh, d->n_bleeds, bl, &r->out, r->bleed);
         return;
     }
     r->pr = 1.0 + sc->s_pr * (pr - 1.0);
@@ -47,5 +60,5 @@ void mdl_hpc_eval(const mdl_engine_t *e, const mdl_station_t *in, double n2_rel,
         r->eff = 0.2;
     }
     r->sm_pct = 100.0 * ((pr_surge / r->pr) * (wc / wcs) - 1.0);
-    r->pw_w = mdl_compressor_kernel(in, r->pr, r->eff, d->n_bleeds, d->bleeds, &r->out, r->bleed);
+    r->pw_w = mdl_compressor_kernel(in, r->pr, r->eff, d->n_bleeds, bl, &r->out, r->bleed);
 }

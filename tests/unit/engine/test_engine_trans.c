@@ -721,7 +721,54 @@ static void test_bad_inputs(void **state)
     b.wf_kgps = NAN;
     assert_int_equal(mdl_engine_trans_step(&g_eng, &b, 1.0 / 70, &to, &st), -2);
     assert_true(g_eng.trans.x[5] == n2); /* state untouched */
+    b = ti;
+    b.malf.cooling_factor = -0.5;
+    assert_int_equal(mdl_engine_trans_step(&g_eng, &b, 1.0 / 70, &to, &st), -2);
+    assert_non_null(strstr(st.message, "input malf.cooling_factor = -0.5 outside [0, 2]"));
+    b = ti;
+    b.malf.hpc_eff_delta = NAN;
+    assert_int_equal(mdl_engine_trans_step(&g_eng, &b, 1.0 / 70, &to, &st), -2);
+    assert_non_null(strstr(st.message, "malf.hpc_eff_delta"));
+    b = ti;
+    b.malf.starter_torque_factor = 5.0;
+    assert_int_equal(mdl_engine_trans_step(&g_eng, &b, 1.0 / 70, &to, &st), -2);
+    assert_non_null(strstr(st.message, "malf.starter_torque_factor"));
+    assert_true(g_eng.trans.x[5] == n2);
     assert_int_equal(mdl_engine_trans_step(&g_eng, &ti, 1.0 / 70, &to, &st), 0);
+}
+
+/* weak turbine cooling (malfunction): at max dry with held fuel, half the
+ * cooling air raises the blade temperature (TBT) by more than 50 K and brings
+ * it closer to the gas temperature T41 (which itself falls a little: at held
+ * fuel more air goes through the burner); back to nominal, the engine returns
+ * to its point */
+static void test_weak_cooling(void **state)
+{
+    (void)state;
+    mdl_engine_in_t in;
+    mdl_trans_in_t ti;
+    mdl_trans_out_t a, b, c;
+    mdl_solve_status_t st;
+    pla_in(&in, 0.0, 0.0, g_data.sched.pla_max_dry_deg);
+    assert_int_equal(mdl_engine_trans_init(&g_eng, &in, 1.0 / 70, &ti, &a, &st), 0);
+    ti.malf.cooling_factor = 0.5;
+    for (int k = 1; k <= 70 * 20; ++k) {
+        assert_true(mdl_engine_trans_step(&g_eng, &ti, 1.0 / 70, &b, &st) >= 0);
+    }
+    ti.malf.cooling_factor = 0.0;
+    for (int k = 1; k <= 70 * 40; ++k) {
+        assert_true(mdl_engine_trans_step(&g_eng, &ti, 1.0 / 70, &c, &st) >= 0);
+    }
+    print_message("weak cooling x0.5 at max dry: TBT %.0f -> %.0f K, T41 %.0f -> %.0f K, "
+                  "c1 %.2f -> %.2f kg/s, FN %.2f -> %.2f kN; restored: TBT %.0f K\n",
+                  a.eng.tbt_k, b.eng.tbt_k, a.eng.t41_k, b.eng.t41_k, a.eng.st[MDL_ST_C1].w_kgps,
+                  b.eng.st[MDL_ST_C1].w_kgps, a.eng.fn_n / 1e3, b.eng.fn_n / 1e3, c.eng.tbt_k);
+    assert_true(b.eng.tbt_k > a.eng.tbt_k + 50.0);
+    /* the blade runs closer to the gas temperature */
+    assert_true(b.eng.t41_k - b.eng.tbt_k < 0.6 * (a.eng.t41_k - a.eng.tbt_k));
+    assert_true(fabs(b.eng.st[MDL_ST_C1].w_kgps - 0.5 * a.eng.st[MDL_ST_C1].w_kgps) <
+                0.05 * a.eng.st[MDL_ST_C1].w_kgps);
+    assert_true(fabs(c.eng.tbt_k - a.eng.tbt_k) < 2.0);
 }
 
 int main(void)
@@ -740,6 +787,7 @@ int main(void)
         cmocka_unit_test(test_second_engine),
         cmocka_unit_test(test_bad_transient_keys),
         cmocka_unit_test(test_bad_inputs),
+        cmocka_unit_test(test_weak_cooling),
     };
     return cmocka_run_group_tests(tests, setup, teardown);
 }
