@@ -318,7 +318,7 @@ static int rest_step(mdl_engine_t *e, const mdl_trans_in_t *in, double dt_s, mdl
     t->in = *in;
     t->dt_s = dt_s;
     mdl_engine_set_boundary(e, &op);
-    double n_old[2] = {t->n_rest_rel[0], t->n_rest_rel[1]};
+    const double n_old[2] = {t->n_rest_rel[0], t->n_rest_rel[1]};
     for (int k = 0; k < 2; ++k) {
         double n = t->n_rest_rel[k] - MDL_REST_DECEL_REL_PER_S * dt_s;
         t->n_rest_rel[k] = n > 0.0 ? n : 0.0;

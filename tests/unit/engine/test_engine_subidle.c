@@ -462,7 +462,7 @@ static void test_random_subidle(void **state)
 {
     (void)state;
     uint64_t seed = 0x5eed5ULL;
-    long steps = 0, hits = 0, bad = 0, fb0 = 0, fb = 0, lit_steps = 0;
+    long steps = 0, hits = 0, bad = 0, fb = 0, lit_steps = 0;
     int n_seq = SAN_STEPS_DIV > 1 ? 4 : 12;
     for (int q = 0; q < n_seq; ++q) {
         double alt = 10000.0 * urand(&seed), mach = 0.08 + 0.92 * urand(&seed);
@@ -473,7 +473,7 @@ static void test_random_subidle(void **state)
             print_message("random: windmill init alt %.0f Mach %.2f: %s\n", alt, mach, st.message);
             fail();
         }
-        fb0 = g_eng.trans.stats.fallbacks;
+        long fb0 = g_eng.trans.stats.fallbacks;
         double wf_target = 0.0, t_seg = 0.0;
         for (int k = 0; k < 70 * 60; ++k) {
             if (t_seg <= 0.0) {
