@@ -77,6 +77,11 @@ struct mdl_solver {
     klu_symbolic *sym;
     klu_numeric *num;
     klu_common common;
+    /* the factors extracted after each (re)factorisation for a plain CSC
+     * triangular solve (fewer instructions than klu_solve's packed format):
+     * L U = P (Rs \ A) Q, L unit lower, U upper with its diagonal udiag */
+    int lp[NX + 1], li[NX * NX], up[NX + 1], ui[NX * NX], pp[NX], qq[NX];
+    double lx[NX * NX], ux[NX * NX], rs[NX], udinv[NX];
     double xs[NX], lo[NX], hi[NX], maxstep[NX];
     double r[NX], rt[NX], dx[NX], xt[NX];
     double jdx[NX], rown[NX];
@@ -202,9 +207,10 @@ static mdl_station_t xst(const double *x, int t)
 static void rst(const mdl_engine_t *e, double *r, int row, const mdl_station_t *c, const double *x,
                 int t)
 {
-    r[row + 0] = (c->w_kgps - x[XST(t, 0)]) / mdl_solver_scale(e, XST(t, 0));
-    r[row + 1] = (c->tt_k - x[XST(t, 1)]) / mdl_solver_scale(e, XST(t, 1));
-    r[row + 2] = (c->pt_pa - x[XST(t, 2)]) / mdl_solver_scale(e, XST(t, 2));
+    const double *xs = e->solver->xs; /* = mdl_solver_scale(), cached at create */
+    r[row + 0] = (c->w_kgps - x[XST(t, 0)]) / xs[XST(t, 0)];
+    r[row + 1] = (c->tt_k - x[XST(t, 1)]) / xs[XST(t, 1)];
+    r[row + 2] = (c->pt_pa - x[XST(t, 2)]) / xs[XST(t, 2)];
     r[row + 3] = (c->far - x[XST(t, 3)]) / 0.01;
 }
 
@@ -871,14 +877,71 @@ static int jacobian(mdl_engine_t *e, double *x, const double *r0, int *passes_x1
     return 0;
 }
 
-static int factor(mdl_engine_t *e)
+/* copy the factors out of KLU (no allocation) and prepare the solve */
+static int extract(struct mdl_solver *s)
 {
-    struct mdl_solver *s = e->solver;
-    s->upd_abs = 0.0;
-    s->ax_abs = 0.0;
-    for (int q = 0; q < s->nnz; ++q) {
-        s->ax_abs += fabs(s->ax[q]);
+    if (s->num->lnz > NX * NX || s->num->unz > NX * NX ||
+        !klu_extract(s->num, s->sym, s->lp, s->li, s->lx, s->up, s->ui, s->ux, NULL, NULL, NULL,
+                     s->pp, s->qq, s->rs, NULL, &s->common)) {
+        return -1;
     }
+    /* drop the diagonals: L's is 1, U's is kept as its inverse */
+    int nl = 0, nu = 0;
+    for (int j = 0; j < NX; ++j) {
+        int l0 = s->lp[j], l1 = s->lp[j + 1], u0 = s->up[j], u1 = s->up[j + 1];
+        s->lp[j] = nl;
+        s->up[j] = nu;
+        s->udinv[j] = 0.0;
+        for (int q = l0; q < l1; ++q) {
+            if (s->li[q] != j) {
+                s->li[nl] = s->li[q];
+                s->lx[nl++] = s->lx[q];
+            }
+        }
+        for (int q = u0; q < u1; ++q) {
+            if (s->ui[q] != j) {
+                s->ui[nu] = s->ui[q];
+                s->ux[nu++] = s->ux[q];
+            } else {
+                s->udinv[j] = 1.0 / s->ux[q];
+            }
+        }
+        if (s->udinv[j] == 0.0 || !isfinite(s->udinv[j])) {
+            return -1;
+        }
+    }
+    s->lp[NX] = nl;
+    s->up[NX] = nu;
+    return 0;
+}
+
+/* solve A x = b in place (b in matrix-row order, x in column order) */
+static void lu_solve(struct mdl_solver *s, double *b)
+{
+    double y[NX];
+    for (int k = 0; k < NX; ++k) {
+        y[k] = b[s->pp[k]] / s->rs[k];
+    }
+    for (int j = 0; j < NX; ++j) {
+        double yj = y[j];
+        for (int q = s->lp[j]; q < s->lp[j + 1]; ++q) {
+            y[s->li[q]] -= s->lx[q] * yj;
+        }
+    }
+    for (int j = NX - 1; j >= 0; --j) {
+        double yj = y[j] * s->udinv[j];
+        y[j] = yj;
+        for (int q = s->up[j]; q < s->up[j + 1]; ++q) {
+            y[s->ui[q]] -= s->ux[q] * yj;
+        }
+    }
+    for (int k = 0; k < NX; ++k) {
+        b[s->qq[k]] = y[k];
+    }
+}
+
+static int factor_klu(struct mdl_solver *s)
+{
     if (!s->num) {
         s->num = klu_factor(s->ap, s->ai, s->ax, s->sym, &s->common);
         s->factor_count++;
@@ -900,6 +963,20 @@ static int factor(mdl_engine_t *e)
     return 0;
 }
 
+static int factor(mdl_engine_t *e)
+{
+    struct mdl_solver *s = e->solver;
+    s->upd_abs = 0.0;
+    s->ax_abs = 0.0;
+    for (int q = 0; q < s->nnz; ++q) {
+        s->ax_abs += fabs(s->ax[q]);
+    }
+    if (factor_klu(s) != 0) {
+        return -1;
+    }
+    return extract(s);
+}
+
 /* Schubert's sparse Broyden update: the secant condition row by row,
  * restricted to the fixed pattern (L. K. Schubert, Math. Comp. 24, 1970). */
 static void schubert_update(mdl_engine_t *e, const double *x0, const double *x1, const double *r0,
@@ -912,25 +989,36 @@ static void schubert_update(mdl_engine_t *e, const double *x0, const double *x1,
         s->jdx[j] = 0.0;
         s->rown[j] = 0.0;
     }
+    /* J du and, per row, the squared norm of du over the row's pattern */
     for (int j = 0; j < NX; ++j) {
-        for (int q = s->ap[j]; q < s->ap[j + 1]; ++q) {
-            s->jdx[s->ai[q]] += s->ax[q] * du[j];
-            s->rown[s->ai[q]] += du[j] * du[j];
-        }
-    }
-    for (int j = 0; j < NX; ++j) {
-        if (du[j] == 0.0) {
+        double dj = du[j], d2 = dj * dj;
+        if (dj == 0.0) {
             continue;
         }
         for (int q = s->ap[j]; q < s->ap[j + 1]; ++q) {
-            int i = s->ai[q], ri = s->iperm[i];
-            if (s->rown[i] > 1e-300) {
-                double d = (r1[ri] - r0[ri] - s->jdx[i]) * du[j] / s->rown[i];
-                s->ax[q] += d;
-                s->upd_abs += fabs(d);
-            }
+            int i = s->ai[q];
+            s->jdx[i] += s->ax[q] * dj;
+            s->rown[i] += d2;
         }
     }
+    /* per-row secant correction factor (r1 - r0 - J du)_i / |du|_i^2 */
+    for (int i = 0; i < NX; ++i) {
+        int ri = s->iperm[i];
+        s->jdx[i] = s->rown[i] > 1e-300 ? (r1[ri] - r0[ri] - s->jdx[i]) / s->rown[i] : 0.0;
+    }
+    double upd = 0.0;
+    for (int j = 0; j < NX; ++j) {
+        double dj = du[j];
+        if (dj == 0.0) {
+            continue;
+        }
+        for (int q = s->ap[j]; q < s->ap[j + 1]; ++q) {
+            double d = s->jdx[s->ai[q]] * dj;
+            s->ax[q] += d;
+            upd += fabs(d);
+        }
+    }
+    s->upd_abs += upd;
 }
 
 static double norm2(const double *r)
@@ -1028,7 +1116,7 @@ static int newton_core(mdl_engine_t *e, double *x, int max_iter, double tol, boo
         for (int i = 0; i < NX; ++i) {
             s->dx[s->perm[i]] = -s->r[i];
         }
-        klu_solve(s->sym, s->num, NX, 1, s->dx, &s->common);
+        lu_solve(s, s->dx);
         /* step limit and bounds */
         double alpha = 1.0;
         for (int i = 0; i < NX; ++i) {

@@ -68,7 +68,7 @@ static inline double pb(double z)
                       z * (B3 / 3 + z * (B4 / 4 + z * (B5 / 5 + z * (B6 / 6 + z * (B7 / 7)))))));
 }
 
-static double fb(double far)
+static inline double fb(double far)
 {
     return far / (1.0 + far);
 }
@@ -81,7 +81,7 @@ static double dcp_at_max(double f)
 }
 
 /* mixture functions (kJ, per 1000 K), f = burnt-fuel mass fraction */
-static double cp_mix(double z, double f)
+static inline double cp_mix(double z, double f)
 {
     if (z > TZ_MAX) {
         return cpa(TZ_MAX) + f * cpb(TZ_MAX) + dcp_at_max(f) * (z - TZ_MAX);
@@ -92,7 +92,7 @@ static double cp_mix(double z, double f)
     return cpa(z) + f * cpb(z);
 }
 
-static double h_mix(double z, double f)
+static inline double h_mix(double z, double f)
 {
     if (z > TZ_MAX) {
         double x = z - TZ_MAX;
@@ -105,7 +105,7 @@ static double h_mix(double z, double f)
     return ha(z) + f * hb(z);
 }
 
-static double phi_mix(double z, double f)
+static inline double phi_mix(double z, double f)
 {
     if (z > TZ_MAX) {
         double c0 = cpa(TZ_MAX) + f * cpb(TZ_MAX), d = dcp_at_max(f);
@@ -157,6 +157,15 @@ double mdl_gas_s(double t_k, double p_pa, double far)
     return mdl_gas_phi(t_k, far) - mdl_gas_r(far) * log(p_pa / MDL_GAS_P_REF_PA);
 }
 
+/*
+ * The inversions are Newton iterations; they stop once the correction is below
+ * NEWTON_STOP relative.  The error after a Newton step is about K dz^2 with
+ * K = f''/(2 f'): for h(T) K = (dcp/dz)/(2 cp) < 0.3, for phi(T) K ~ 1/(2 z), z = T/1000 K,
+ * so the answer after the stopping step is accurate to < 1e-12 relative (an
+ * iteration fewer than iterating until the correction itself is 1e-12).
+ */
+#define NEWTON_STOP 1e-6
+
 double mdl_gas_t_from_h(double h_jpkg, double far, double t_guess_k)
 {
     double f = fb(far);
@@ -173,18 +182,15 @@ double mdl_gas_t_from_h(double h_jpkg, double far, double t_guess_k)
         if (z < 0.03) {
             z = 0.03;
         }
-        if (fabs(dz) < 1e-12 * z) {
+        if (fabs(dz) < NEWTON_STOP * z) {
             break;
         }
     }
     return 1000.0 * z;
 }
 
-double mdl_gas_t_from_phi(double phi_jpkgk, double far, double t_guess_k)
+static double t_from_phi_z(double target, double f, double z)
 {
-    double f = fb(far);
-    double target = phi_jpkgk * 1e-3;
-    double z = (t_guess_k > 50.0 && t_guess_k < 5000.0) ? t_guess_k / 1000.0 : 1.0;
     for (int i = 0; i < 30; ++i) {
         double d = (phi_mix(z, f) - target) * z / cp_mix(z, f);
         double lim = 0.5 * z;
@@ -194,19 +200,32 @@ double mdl_gas_t_from_phi(double phi_jpkgk, double far, double t_guess_k)
             d = -lim;
         }
         z -= d;
-        if (fabs(d) < 1e-12 * z) {
+        if (fabs(d) < NEWTON_STOP * z) {
             break;
         }
     }
     return 1000.0 * z;
 }
 
+double mdl_gas_t_from_phi(double phi_jpkgk, double far, double t_guess_k)
+{
+    double z = (t_guess_k > 50.0 && t_guess_k < 5000.0) ? t_guess_k / 1000.0 : 1.0;
+    return t_from_phi_z(phi_jpkgk * 1e-3, fb(far), z);
+}
+
 double mdl_gas_t_isentropic(double t1_k, double pr, double far)
 {
-    double phi2 = mdl_gas_phi(t1_k, far) + mdl_gas_r(far) * log(pr);
-    double g = mdl_gas_gamma(t1_k, far);
-    double guess = t1_k * pow(pr, (g - 1.0) / g);
-    return mdl_gas_t_from_phi(phi2, far, guess);
+    double f = fb(far);
+    double z1 = t1_k / 1000.0;
+    double r_k = mdl_gas_r(far) * 1e-3, lnpr = log(pr);
+    double target = phi_mix(z1, f) + r_k * lnpr;
+    /* first guess: one Newton step in ln T from T1 (constant cp at T1):
+     * T2 = T1 pr^(R/cp), the familiar T1 pr^((g-1)/g) */
+    double z = z1 * exp(r_k * lnpr / cp_mix(z1, f));
+    if (!(z > 0.05 && z < 5.0)) {
+        z = 1.0;
+    }
+    return t_from_phi_z(target, f, z);
 }
 
 double mdl_gas_fuel_of(double w_kgps, double far)
