@@ -393,6 +393,12 @@ const char *mdl_engine_matrix_row_name(const mdl_engine_t *e, int row);
 int mdl_engine_n_unknowns(void);
 /* KLU numeric factorisations (klu_factor, allocating) and refactorisations so far */
 void mdl_engine_klu_counts(const mdl_engine_t *e, int *factors, int *refactors);
+/* the next factorisation chooses a new pivot order (klu_factor), as when the
+ * carried pivots no longer fit (tests of the allocation-free re-pivot) */
+void mdl_engine_force_repivot(mdl_engine_t *e);
+/* memory arena of klu_factor: peak use, size, requests refused (full) */
+void mdl_engine_klu_arena(const mdl_engine_t *e, size_t *peak_bytes, size_t *size_bytes,
+                          long *refused);
 
 double mdl_tab1(const mdl_tab1_t *t, double x);
 /* guess-table cells that converged at init */

@@ -12,6 +12,8 @@
  */
 #include <klu.h>
 #include <math.h>
+#include <stddef.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -67,6 +69,115 @@ enum {
 
 _Static_assert(R_COUNT == NX, "residual count must equal unknown count");
 
+/*
+ * KLU memory.  KLU allocates through SuiteSparse_config (SuiteSparse 5.x:
+ * malloc_func, calloc_func, realloc_func, free_func).  Those are pointed once
+ * (process-wide) at wrappers that pass through to the previous functions,
+ * except while a solver's numeric factorisation is built or freed: then the
+ * thread's active arena (t_arena) serves them from a block the solver
+ * allocated at init (bump allocation, free is a no-op, reset before each
+ * klu_factor).  The arena is the only memory of a Numeric object, so a
+ * re-pivot (fresh klu_factor) at run time does not touch the heap.
+ */
+typedef struct {
+    unsigned char *base;
+    size_t size, used, peak;
+    long fails; /* requests refused (arena full): klu_factor fails cleanly */
+} klu_arena_t;
+
+typedef union {
+    size_t n;
+    max_align_t align;
+} arena_hdr_t;
+
+static _Thread_local klu_arena_t *t_arena;
+static void *(*prev_malloc)(size_t);
+static void *(*prev_calloc)(size_t, size_t);
+static void *(*prev_realloc)(void *, size_t);
+static void (*prev_free)(void *);
+
+static void *arena_alloc(klu_arena_t *a, size_t n)
+{
+    size_t need = sizeof(arena_hdr_t) +
+                  ((n + sizeof(arena_hdr_t) - 1) / sizeof(arena_hdr_t)) * sizeof(arena_hdr_t);
+    if (n > a->size || need > a->size - a->used) {
+        a->fails++;
+        return NULL;
+    }
+    arena_hdr_t *h = (arena_hdr_t *)(void *)(a->base + a->used);
+    h->n = n;
+    a->used += need;
+    if (a->used > a->peak) {
+        a->peak = a->used;
+    }
+    return h + 1;
+}
+
+static bool in_arena(const klu_arena_t *a, const void *p)
+{
+    const unsigned char *c = p;
+    return a && c >= a->base && c < a->base + a->size;
+}
+
+static void *ss_malloc(size_t n)
+{
+    return t_arena ? arena_alloc(t_arena, n) : prev_malloc(n);
+}
+
+static void *ss_calloc(size_t n, size_t m)
+{
+    if (!t_arena) {
+        return prev_calloc(n, m);
+    }
+    if (m != 0 && n > SIZE_MAX / m) {
+        return NULL;
+    }
+    void *p = arena_alloc(t_arena, n * m);
+    if (p) {
+        memset(p, 0, n * m);
+    }
+    return p;
+}
+
+static void *ss_realloc(void *p, size_t n)
+{
+    if (!t_arena || (p && !in_arena(t_arena, p))) {
+        return prev_realloc(p, n);
+    }
+    void *q = arena_alloc(t_arena, n);
+    if (q && p) {
+        size_t old = ((arena_hdr_t *)p - 1)->n;
+        memcpy(q, p, old < n ? old : n);
+    }
+    return q;
+}
+
+static void ss_free(void *p)
+{
+    if (p && !in_arena(t_arena, p)) {
+        prev_free(p);
+    }
+}
+
+static void klu_memory_install(void)
+{
+    if (SuiteSparse_config.malloc_func != ss_malloc) {
+        prev_malloc = SuiteSparse_config.malloc_func ? SuiteSparse_config.malloc_func : malloc;
+        prev_calloc = SuiteSparse_config.calloc_func ? SuiteSparse_config.calloc_func : calloc;
+        prev_realloc = SuiteSparse_config.realloc_func ? SuiteSparse_config.realloc_func : realloc;
+        prev_free = SuiteSparse_config.free_func ? SuiteSparse_config.free_func : free;
+        SuiteSparse_config.malloc_func = ss_malloc;
+        SuiteSparse_config.calloc_func = ss_calloc;
+        SuiteSparse_config.realloc_func = ss_realloc;
+        SuiteSparse_config.free_func = ss_free;
+    }
+}
+
+/* arena for one numeric factorisation of the 60 x 60 system: measured peak
+ * 35 KB per klu_factor (test_engine_rt); 3.7x margin.  If it were full,
+ * klu_factor would fail cleanly (singular-Jacobian path, counted as refused). */
+#define KLU_ARENA_BYTES (128u * 1024u)
+
 struct mdl_solver {
     block_t blk[B_COUNT];
     int nnz;
@@ -80,8 +191,11 @@ struct mdl_solver {
     /* the factors extracted after each (re)factorisation for a plain CSC
      * triangular solve (fewer instructions than klu_solve's packed format):
      * L U = P (Rs \ A) Q, L unit lower, U upper with its diagonal udiag */
-    int lp[NX + 1], li[NX * NX], up[NX + 1], ui[NX * NX], pp[NX], qq[NX];
-    double lx[NX * NX], ux[NX * NX], rs[NX], udinv[NX];
+    int lp[NX + 1], li[NX * NX], up[NX + 1], ui[NX * NX], pp[NX], qq[NX], pinv[NX];
+    double lx[NX * NX], ux[NX * NX], rsinv[NX], udinv[NX];
+    double rcond;       /* min |U_kk| / max |U_kk| of the last factorisation */
+    bool force_repivot; /* next factorisation: klu_factor (tests) */
+    klu_arena_t arena;  /* memory of klu_factor (no heap after init) */
     double xs[NX], lo[NX], hi[NX], maxstep[NX];
     double r[NX], rt[NX], dx[NX], xt[NX];
     double jdx[NX], rown[NX];
@@ -779,10 +893,23 @@ int mdl_solver_create(mdl_engine_t *e, char *err, size_t err_len)
     build_perm(s);
     build_pattern(s);
     set_bounds(e, s);
+    klu_memory_install();
+    s->arena.base = malloc(KLU_ARENA_BYTES);
+    s->arena.size = s->arena.base ? KLU_ARENA_BYTES : 0;
     klu_defaults(&s->common);
     s->sym = klu_analyze(NX, s->ap, s->ai, &s->common);
-    if (!s->sym) {
+    if (s->sym && s->sym->nblocks != 1) {
+        /* the plain solve has no off-diagonal BTF blocks: one block */
+        klu_free_symbolic(&s->sym, &s->common);
+        s->common.btf = 0;
+        s->sym = klu_analyze(NX, s->ap, s->ai, &s->common);
+    }
+    if (!s->sym || !s->arena.base) {
         snprintf(err, err_len, "engine solver: klu_analyze failed (status %d)", s->common.status);
+        if (s->sym) {
+            klu_free_symbolic(&s->sym, &s->common);
+        }
+        free(s->arena.base);
         free(s);
         return -1;
     }
@@ -797,11 +924,14 @@ void mdl_solver_destroy(mdl_engine_t *e)
         return;
     }
     if (s->num) {
+        t_arena = &s->arena;
         klu_free_numeric(&s->num, &s->common);
+        t_arena = NULL;
     }
     if (s->sym) {
         klu_free_symbolic(&s->sym, &s->common);
     }
+    free(s->arena.base);
     free(s);
     e->solver = NULL;
 }
@@ -877,21 +1007,31 @@ static int jacobian(mdl_engine_t *e, double *x, const double *r0, int *passes_x1
     return 0;
 }
 
-/* copy the factors out of KLU (no allocation) and prepare the solve */
+/*
+ * Linear algebra.  klu_factor (partial pivoting, AMD + BTF ordering from
+ * klu_analyze) chooses the pivot order and the L/U patterns; its factors are
+ * copied out (klu_extract, no allocation) into plain CSC arrays.  Later
+ * factorisations reuse that pivot order and pattern (lu_refactor: the same
+ * computation as klu_refactor, left-looking on the fixed pattern, with the
+ * row scaling of the last klu_factor kept) and the solves are plain CSC
+ * triangular sweeps: both cost fewer instructions than KLU's packed format.
+ * L U = P (R \ A) Q with R = diag(rs) in pivot order; L unit lower, stored
+ * without its diagonal; U upper without its diagonal, columns sorted, with
+ * the inverse diagonal in udinv.
+ */
 static int extract(struct mdl_solver *s)
 {
+    double rs[NX];
     if (s->num->lnz > NX * NX || s->num->unz > NX * NX ||
         !klu_extract(s->num, s->sym, s->lp, s->li, s->lx, s->up, s->ui, s->ux, NULL, NULL, NULL,
-                     s->pp, s->qq, s->rs, NULL, &s->common)) {
+                     s->pp, s->qq, rs, NULL, &s->common)) {
         return -1;
     }
-    /* drop the diagonals: L's is 1, U's is kept as its inverse */
     int nl = 0, nu = 0;
     for (int j = 0; j < NX; ++j) {
         int l0 = s->lp[j], l1 = s->lp[j + 1], u0 = s->up[j], u1 = s->up[j + 1];
         s->lp[j] = nl;
         s->up[j] = nu;
-        s->udinv[j] = 0.0;
         for (int q = l0; q < l1; ++q) {
             if (s->li[q] != j) {
                 s->li[nl] = s->li[q];
@@ -900,27 +1040,76 @@ static int extract(struct mdl_solver *s)
         }
         for (int q = u0; q < u1; ++q) {
             if (s->ui[q] != j) {
-                s->ui[nu] = s->ui[q];
-                s->ux[nu++] = s->ux[q];
-            } else {
-                s->udinv[j] = 1.0 / s->ux[q];
+                /* insertion into the sorted column */
+                int m = nu++;
+                while (m > s->up[j] && s->ui[m - 1] > s->ui[q]) {
+                    s->ui[m] = s->ui[m - 1];
+                    --m;
+                }
+                s->ui[m] = s->ui[q];
             }
-        }
-        if (s->udinv[j] == 0.0 || !isfinite(s->udinv[j])) {
-            return -1;
         }
     }
     s->lp[NX] = nl;
     s->up[NX] = nu;
+    for (int k = 0; k < NX; ++k) {
+        s->pinv[s->pp[k]] = k;
+        s->rsinv[k] = rs[k] > 0.0 ? 1.0 / rs[k] : 1.0;
+    }
     return 0;
 }
 
+/* numeric LU of the current matrix with the stored pivot order and pattern;
+ * -1 if a pivot is zero or the factorisation is ill-conditioned */
+static int lu_refactor(struct mdl_solver *s)
+{
+    double x[NX];
+    double dmin = INFINITY, dmax = 0.0;
+    for (int k = 0; k < NX; ++k) {
+        int u0 = s->up[k], u1 = s->up[k + 1], l0 = s->lp[k], l1 = s->lp[k + 1];
+        for (int q = u0; q < u1; ++q) {
+            x[s->ui[q]] = 0.0;
+        }
+        for (int q = l0; q < l1; ++q) {
+            x[s->li[q]] = 0.0;
+        }
+        x[k] = 0.0;
+        int c = s->qq[k];
+        for (int q = s->ap[c]; q < s->ap[c + 1]; ++q) {
+            int i = s->pinv[s->ai[q]];
+            x[i] = s->ax[q] * s->rsinv[i];
+        }
+        for (int q = u0; q < u1; ++q) {
+            int j = s->ui[q];
+            double u = x[j];
+            s->ux[q] = u;
+            for (int p = s->lp[j]; p < s->lp[j + 1]; ++p) {
+                x[s->li[p]] -= s->lx[p] * u;
+            }
+        }
+        double d = fabs(x[k]);
+        if (!(d > 0.0) || !isfinite(d)) {
+            s->rcond = 0.0;
+            return -1;
+        }
+        dmin = d < dmin ? d : dmin;
+        dmax = d > dmax ? d : dmax;
+        double inv = 1.0 / x[k];
+        s->udinv[k] = inv;
+        for (int q = l0; q < l1; ++q) {
+            s->lx[q] = x[s->li[q]] * inv;
+        }
+    }
+    s->rcond = dmin / dmax;
+    return s->rcond < 1e-16 ? -1 : 0;
+}
+
 /* solve A x = b in place (b in matrix-row order, x in column order) */
-static void lu_solve(struct mdl_solver *s, double *b)
+static void lu_solve(const struct mdl_solver *s, double *b)
 {
     double y[NX];
     for (int k = 0; k < NX; ++k) {
-        y[k] = b[s->pp[k]] / s->rs[k];
+        y[k] = b[s->pp[k]] * s->rsinv[k];
     }
     for (int j = 0; j < NX; ++j) {
         double yj = y[j];
@@ -940,27 +1129,24 @@ static void lu_solve(struct mdl_solver *s, double *b)
     }
 }
 
-static int factor_klu(struct mdl_solver *s)
+/* fresh pivot order: klu_factor, its memory from the solver's arena */
+static int factor_fresh(struct mdl_solver *s)
 {
-    if (!s->num) {
-        s->num = klu_factor(s->ap, s->ai, s->ax, s->sym, &s->common);
-        s->factor_count++;
-        return s->num ? 0 : -1;
-    }
-    bool ok = klu_refactor(s->ap, s->ai, s->ax, s->sym, s->num, &s->common) != 0;
-    s->refactor_count++;
-    if (ok) {
-        klu_rcond(s->sym, s->num, &s->common);
-    }
-    if (!ok || s->common.rcond < 1e-16) {
-        /* pivots of the first factorisation no longer fit: factor afresh
-         * (allocates; counted, rare, see docs/engine.md) */
+    t_arena = &s->arena;
+    if (s->num) {
         klu_free_numeric(&s->num, &s->common);
-        s->num = klu_factor(s->ap, s->ai, s->ax, s->sym, &s->common);
-        s->factor_count++;
-        return s->num ? 0 : -1;
     }
-    return 0;
+    s->arena.used = 0;
+    s->num = klu_factor(s->ap, s->ai, s->ax, s->sym, &s->common);
+    t_arena = NULL;
+    s->factor_count++;
+    if (!s->num) {
+        return -1;
+    }
+    if (extract(s) != 0) {
+        return -1;
+    }
+    return lu_refactor(s);
 }
 
 static int factor(mdl_engine_t *e)
@@ -971,10 +1157,16 @@ static int factor(mdl_engine_t *e)
     for (int q = 0; q < s->nnz; ++q) {
         s->ax_abs += fabs(s->ax[q]);
     }
-    if (factor_klu(s) != 0) {
-        return -1;
+    if (s->num && !s->force_repivot) {
+        s->refactor_count++;
+        if (lu_refactor(s) == 0) {
+            return 0;
+        }
     }
-    return extract(s);
+    /* first factorisation, or the pivots no longer fit: new pivot order
+     * (no heap: the arena; counted, see docs/engine.md) */
+    s->force_repivot = false;
+    return factor_fresh(s);
 }
 
 /* Schubert's sparse Broyden update: the secant condition row by row,
@@ -1234,6 +1426,22 @@ void mdl_engine_klu_counts(const mdl_engine_t *e, int *factors, int *refactors)
 {
     *factors = e->solver ? e->solver->factor_count : 0;
     *refactors = e->solver ? e->solver->refactor_count : 0;
+}
+
+void mdl_engine_force_repivot(mdl_engine_t *e)
+{
+    if (e->solver) {
+        e->solver->force_repivot = true;
+    }
+}
+
+void mdl_engine_klu_arena(const mdl_engine_t *e, size_t *peak_bytes, size_t *size_bytes,
+                          long *refused)
+{
+    const struct mdl_solver *s = e->solver;
+    *peak_bytes = s ? s->arena.peak : 0;
+    *size_bytes = s ? s->arena.size : 0;
+    *refused = s ? s->arena.fails : 0;
 }
 
 const char *mdl_engine_matrix_row_name(const mdl_engine_t *e, int row)

@@ -144,9 +144,11 @@ __attribute__((noinline)) void bench_steps(int c, int n, double *t, double *tc)
         if (t) {
             t[k] = now_s() - t0;
             tc[k] = cpu_s() - c0;
-            if (getenv("PSSM_BENCH_DEBUG") && t[k] > 1e-3) {
-                fprintf(stderr, "step %d: %.0f us, it %d ref %d rc %d %s\n", k, 1e6 * t[k],
-                        st.iterations, st.jac_refreshes, rc, st.message);
+            const char *dbg = getenv("PSSM_BENCH_DEBUG"); /* threshold, us of thread CPU */
+            if (dbg && tc[k] > 1e-6 * atof(dbg)) {
+                fprintf(stderr, "step %d: %.0f us (CPU %.0f us), it %d ref %d passes %d rc %d %s\n",
+                        k, 1e6 * t[k], 1e6 * tc[k], st.iterations, st.jac_refreshes, st.passes, rc,
+                        st.message);
             }
         }
         s_iter += st.iterations;

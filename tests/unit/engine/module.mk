@@ -10,3 +10,5 @@ $(eval $(call program,bench_engine_trans,tests/unit/engine/bench_engine_trans.c,
 $(call objs,tests/unit/engine/bench_engine_trans.c): EXTRA_CFLAGS := $(MODEL_ENGINE_CFLAGS)
 BENCHES += tests/unit/engine/bench_engine_trans.sh
 SCRIPT_TESTS += tests/unit/engine/test_transient_plot.sh
+$(eval $(call unit_test,test_engine_rt,tests/unit/engine/test_engine_rt.c tests/unit/alloc_counter.c,model_engine,$(MODEL_ENGINE_LDLIBS)))
+$(call objs,tests/unit/engine/test_engine_rt.c): EXTRA_CFLAGS := $(MODEL_ENGINE_CFLAGS) -Itests/unit
