@@ -1391,7 +1391,9 @@ static int newton_core(mdl_engine_t *e, double *x, int max_iter, double tol, boo
     }
     st->iterations = it;
     st->passes = passes_x100 / 100;
-    snprintf(st->worst_name, sizeof st->worst_name, "%s", s->rname[st->worst_index]);
+    memcpy(st->worst_name, s->rname[st->worst_index], /* names fit, NUL-terminated */
+           sizeof st->worst_name < sizeof s->rname[0] ? sizeof st->worst_name : sizeof s->rname[0]);
+    st->worst_name[sizeof st->worst_name - 1] = '\0';
     if (!st->converged && st->message[0] == '\0') {
         snprintf(st->message, sizeof st->message,
                  "no convergence after %d iterations: largest residual %s = %.3e", it,

@@ -127,8 +127,11 @@ double mdl_gas_cp(double t_k, double far)
 
 double mdl_gas_h(double t_k, double far)
 {
-    double f = fb(far);
-    return 1.0e6 * (h_mix(t_k / 1000.0, f) - (ha(TZ_REF) + f * hb(TZ_REF)));
+    double f = fb(far), z = t_k / 1000.0;
+    if (f == 0.0 && z >= TZ_MIN && z <= TZ_MAX) {
+        return 1.0e6 * (ha(z) - ha(TZ_REF)); /* air */
+    }
+    return 1.0e6 * (h_mix(z, f) - (ha(TZ_REF) + f * hb(TZ_REF)));
 }
 
 double mdl_gas_phi(double t_k, double far)
@@ -172,7 +175,9 @@ double mdl_gas_t_from_h(double h_jpkg, double far, double t_guess_k)
     double target = h_jpkg * 1e-6 + ha(TZ_REF) + f * hb(TZ_REF);
     double z = (t_guess_k > 50.0 && t_guess_k < 5000.0) ? t_guess_k / 1000.0 : 1.0;
     for (int i = 0; i < 30; ++i) {
-        double dz = (h_mix(z, f) - target) / cp_mix(z, f);
+        /* air (half the calls): the dry-air polynomials only */
+        double dz = f == 0.0 && z >= TZ_MIN && z <= TZ_MAX ? (ha(z) - target) / cpa(z)
+                                                           : (h_mix(z, f) - target) / cp_mix(z, f);
         if (dz > 0.5) {
             dz = 0.5;
         } else if (dz < -0.5) {

@@ -35,7 +35,9 @@ static double mach_from_q(double g, double q)
         if (m < 1e-9) {
             m = 1e-9;
         }
-        if (fabs(step) < 1e-14) {
+        /* Newton: the error after a step is ~ step^2 (away from M = 1, where
+         * dq/dM -> 0 and the full tolerance is kept) */
+        if (fabs(step) < (m < 0.95 ? 1e-8 : 1e-14)) {
             break;
         }
     }
