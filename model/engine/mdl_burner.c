@@ -31,8 +31,10 @@ void mdl_burner_kernel(const mdl_station_t *in, double wf_kgps, double eta, doub
     double wfuel = mdl_gas_fuel_of(in->w_kgps, in->far) + wf_kgps;
     out->w_kgps = in->w_kgps + wf_kgps;
     out->far = mdl_gas_far_of(out->w_kgps, wfuel);
-    double h = (in->w_kgps * mdl_gas_h(in->tt_k, in->far) + wf_kgps * eta * lhv_jpkg) / out->w_kgps;
-    out->tt_k = mdl_gas_t_from_h(h, out->far, in->tt_k + 30000.0 * wf_kgps / in->w_kgps);
+    double h_in = mdl_gas_h(in->tt_k, in->far);
+    double h = (in->w_kgps * h_in + wf_kgps * eta * lhv_jpkg) / out->w_kgps;
+    /* guess (speed only): the enthalpy rise over a mean hot-gas cp of 1250 J/(kg K) */
+    out->tt_k = mdl_gas_t_from_h(h, out->far, in->tt_k + (h - h_in) / 1250.0);
     out->pt_pa = in->pt_pa * (1.0 - dp_rel);
 }
 

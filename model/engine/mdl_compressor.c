@@ -17,7 +17,10 @@ double mdl_compressor_kernel(const mdl_station_t *in, double pr, double eff, int
     /* pr < 1 (a compressor deep in choke while windmilling): the blading
      * expands the flow like a turbine and the efficiency multiplies */
     double h_out = pr >= 1.0 ? h_in + (h_is - h_in) / eff : h_in + (h_is - h_in) * eff;
-    double t_out = mdl_gas_t_from_h(h_out, far, t_is);
+    /* guesses (speed only): temperature linear in enthalpy between the known points */
+    double dh_is = h_is - h_in;
+    double t_out = mdl_gas_t_from_h(
+        h_out, far, dh_is != 0.0 ? in->tt_k + (t_is - in->tt_k) * (h_out - h_in) / dh_is : t_is);
     double w_b[MDL_BLEED_NDEST] = {0}, wh_b[MDL_BLEED_NDEST] = {0}, wp_b[MDL_BLEED_NDEST] = {0};
     double w_off = 0.0, pw = in->w_kgps * (h_out - h_in);
     for (int i = 0; i < n_bleeds; ++i) {
@@ -41,7 +44,9 @@ double mdl_compressor_kernel(const mdl_station_t *in, double pr, double eff, int
             b->w_kgps = w_b[d];
             b->far = far;
             if (w_b[d] > 0.0) {
-                b->tt_k = mdl_gas_t_from_h(wh_b[d] / w_b[d], far, t_out);
+                double hb = wh_b[d] / w_b[d], dh = h_out - h_in;
+                b->tt_k = mdl_gas_t_from_h(
+                    hb, far, dh != 0.0 ? in->tt_k + (t_out - in->tt_k) * (hb - h_in) / dh : t_out);
                 b->pt_pa = wp_b[d] / w_b[d];
             } else {
                 b->tt_k = t_out;

@@ -93,7 +93,7 @@ void mdl_mixer_kernel(const mdl_station_t *core, const mdl_station_t *byp, doubl
         if (!(next > lo && next < hi)) {
             next = 0.5 * (lo + hi);
         }
-        if (fabs(next - mm) < 1e-13) {
+        if (fabs(next - mm) < 1e-9) { /* Newton: the next correction would be ~1e-18 */
             mm = next;
             break;
         }

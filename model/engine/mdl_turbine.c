@@ -19,7 +19,8 @@ void mdl_mix_streams(const mdl_station_t *a, const mdl_station_t *b, mdl_station
         (a->w_kgps * mdl_gas_h(a->tt_k, a->far) + b->w_kgps * mdl_gas_h(b->tt_k, b->far)) / w;
     out->w_kgps = w;
     out->far = far;
-    out->tt_k = mdl_gas_t_from_h(h, far, a->tt_k);
+    /* guess (speed only): the mass-weighted temperature */
+    out->tt_k = mdl_gas_t_from_h(h, far, (a->w_kgps * a->tt_k + b->w_kgps * b->tt_k) / w);
     out->pt_pa = a->pt_pa;
 }
 
@@ -31,11 +32,14 @@ void mdl_turbine_kernel(const mdl_station_t *in, const mdl_station_t *cool_in,
     double far = rotor_in->far;
     double h_in = mdl_gas_h(rotor_in->tt_k, far);
     double t_is = mdl_gas_t_isentropic(rotor_in->tt_k, 1.0 / pr, far);
-    double h_out = h_in - eff * (h_in - mdl_gas_h(t_is, far));
+    double h_is = mdl_gas_h(t_is, far);
+    double h_out = h_in - eff * (h_in - h_is);
     mdl_station_t ro;
     ro.w_kgps = rotor_in->w_kgps;
     ro.far = far;
-    ro.tt_k = mdl_gas_t_from_h(h_out, far, t_is);
+    /* guess (speed only): temperature linear in enthalpy from the inlet to t_is */
+    ro.tt_k = mdl_gas_t_from_h(
+        h_out, far, h_is != h_in ? rotor_in->tt_k + (t_is - rotor_in->tt_k) * eff : t_is);
     ro.pt_pa = rotor_in->pt_pa / pr;
     *pw_w = rotor_in->w_kgps * (h_in - h_out);
     mdl_mix_streams(&ro, cool_out, out);
