@@ -195,7 +195,11 @@ struct mdl_solver {
     double lx[NX * NX], ux[NX * NX], rsinv[NX], udinv[NX];
     double rcond;       /* min |U_kk| / max |U_kk| of the last factorisation */
     bool force_repivot; /* next factorisation: klu_factor (tests) */
-    klu_arena_t arena;  /* memory of klu_factor (no heap after init) */
+    /* the pattern by rows (Broyden update): entries rq[rp[i]..rp[i+1]) of
+     * matrix row i, at CSC position rq and column rj; the first rx[i] of
+     * them are exact (-1, a block's own torn output), not updated */
+    int rp[NX + 1], rx[NX], rq[NX * NX], rj[NX * NX];
+    klu_arena_t arena; /* memory of klu_factor (no heap after init) */
     double xs[NX], lo[NX], hi[NX], maxstep[NX];
     double r[NX], rt[NX], dx[NX], xt[NX];
     double jdx[NX], rown[NX];
@@ -826,6 +830,35 @@ static void build_pattern(struct mdl_solver *s)
             }
         }
     }
+    bool exact[NX * NX] = {false};
+    for (int b = 0; b < B_COUNT; ++b) {
+        const block_t *bk = &s->blk[b];
+        for (int m = 0; m < bk->n_in; ++m) {
+            for (int k = 0; k < bk->n_rows; ++k) {
+                if (bk->own_row[m] >= 0 && s->pos[b][m][k] >= 0) {
+                    exact[s->pos[b][m][k]] = true;
+                }
+            }
+        }
+    }
+    int n = 0;
+    for (int i = 0; i < NX; ++i) {
+        s->rp[i] = n;
+        for (int pass = 0; pass < 2; ++pass) { /* exact entries first */
+            for (int j = 0; j < NX; ++j) {
+                for (int q = s->ap[j]; q < s->ap[j + 1]; ++q) {
+                    if (s->ai[q] == i && exact[q] == (pass == 0)) {
+                        s->rq[n] = q;
+                        s->rj[n++] = j;
+                    }
+                }
+            }
+            if (pass == 0) {
+                s->rx[i] = n - s->rp[i];
+            }
+        }
+    }
+    s->rp[NX] = n;
 }
 
 static void set_bounds(mdl_engine_t *e, struct mdl_solver *s)
@@ -1170,7 +1203,10 @@ static int factor(mdl_engine_t *e)
 }
 
 /* Schubert's sparse Broyden update: the secant condition row by row,
- * restricted to the fixed pattern (L. K. Schubert, Math. Comp. 24, 1970). */
+ * restricted to the fixed pattern (L. K. Schubert, Math. Comp. 24, 1970);
+ * the exactly known entries (-1 of a block's own torn output) stay fixed and
+ * the correction goes to the other entries of the row only (fewer iterations
+ * and budget hits than updating them too, docs/engine.md "Benchmark"). */
 static void schubert_update(mdl_engine_t *e, const double *x0, const double *x1, const double *r0,
                             const double *r1)
 {
@@ -1178,35 +1214,27 @@ static void schubert_update(mdl_engine_t *e, const double *x0, const double *x1,
     double du[NX];
     for (int j = 0; j < NX; ++j) {
         du[j] = (x1[j] - x0[j]) / s->xs[j];
-        s->jdx[j] = 0.0;
-        s->rown[j] = 0.0;
-    }
-    /* J du and, per row, the squared norm of du over the row's pattern */
-    for (int j = 0; j < NX; ++j) {
-        double dj = du[j], d2 = dj * dj;
-        if (dj == 0.0) {
-            continue;
-        }
-        for (int q = s->ap[j]; q < s->ap[j + 1]; ++q) {
-            int i = s->ai[q];
-            s->jdx[i] += s->ax[q] * dj;
-            s->rown[i] += d2;
-        }
-    }
-    /* per-row secant correction factor (r1 - r0 - J du)_i / |du|_i^2 */
-    for (int i = 0; i < NX; ++i) {
-        int ri = s->iperm[i];
-        s->jdx[i] = s->rown[i] > 1e-300 ? (r1[ri] - r0[ri] - s->jdx[i]) / s->rown[i] : 0.0;
     }
     double upd = 0.0;
-    for (int j = 0; j < NX; ++j) {
-        double dj = du[j];
-        if (dj == 0.0) {
+    for (int i = 0; i < NX; ++i) {
+        int k0 = s->rp[i], kx = k0 + s->rx[i], k1 = s->rp[i + 1];
+        double jd = 0.0, rn = 0.0;
+        for (int k = k0; k < kx; ++k) {
+            jd += s->ax[s->rq[k]] * du[s->rj[k]];
+        }
+        for (int k = kx; k < k1; ++k) {
+            double d = du[s->rj[k]];
+            jd += s->ax[s->rq[k]] * d;
+            rn += d * d;
+        }
+        if (!(rn > 1e-300)) {
             continue;
         }
-        for (int q = s->ap[j]; q < s->ap[j + 1]; ++q) {
-            double d = s->jdx[s->ai[q]] * dj;
-            s->ax[q] += d;
+        int ri = s->iperm[i];
+        double c = (r1[ri] - r0[ri] - jd) / rn;
+        for (int k = kx; k < k1; ++k) {
+            double d = c * du[s->rj[k]];
+            s->ax[s->rq[k]] += d;
             upd += fabs(d);
         }
     }
