@@ -203,10 +203,14 @@ int main(int argc, char **argv)
             100.0 * (double)s_hits / N);
     }
     int nf, nr;
+    size_t peak, size;
+    long refused;
     mdl_engine_klu_counts(&g_e, &nf, &nr);
-    printf("\nKLU numeric factorisations since init (allocating re-pivots): %d; refactorisations "
-           "%d. Broyden updates: %s.\n",
-           nf, nr, g_e.trans.broyden ? "on" : "off");
+    mdl_engine_klu_arena(&g_e, &peak, &size, &refused);
+    printf("\nKLU numeric factorisations (klu_factor: new pivot order, memory from the solver's "
+           "arena, no heap) since init: %d; refactorisations on the carried pivots %d; arena "
+           "peak %zu of %zu bytes. Broyden updates: %s.\n",
+           nf, nr, peak, size, g_e.trans.broyden ? "on" : "off");
     printf("\nWall times on this shared 2-core VM include preemption by other processes; the "
            "thread-CPU column excludes it.\n");
     printf("\nGoals: <= 20 us median, p99.9 <= 60 us, <= 50,000 instructions per step.\n");
