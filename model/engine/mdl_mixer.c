@@ -14,14 +14,19 @@ static double qfun(double g, double m)
     return m * pow(1.0 + 0.5 * (g - 1.0) * m * m, -(g + 1.0) / (2.0 * (g - 1.0)));
 }
 
-static double mach_from_q(double g, double q)
+static double mach_from_q(double g, double q, double qmax)
 {
-    double qmax = qfun(g, 1.0);
     if (q >= qmax) {
         return 1.0;
     }
     const double k = 0.5 * (g - 1.0), ex = (g + 1.0) / (2.0 * (g - 1.0));
-    double m = q < 0.3 ? q : 0.5;
+    /* first guess (speed only): series reversion of q = M - ex k M^3 + ex (ex+1)/2 k^2 M^5,
+     * M = q + ex k q^3 + (3 ex^2 - ex (ex+1)/2) k^2 q^5, good to ~1 % up to M ~ 0.6 */
+    double q2 = q * q;
+    double m =
+        q < 0.75 * qmax
+            ? q * (1.0 + ex * k * q2 + (3.0 * ex * ex - 0.5 * ex * (ex + 1.0)) * k * k * q2 * q2)
+            : 0.5;
     for (int i = 0; i < 40; ++i) {
         double b = 1.0 + k * m * m;
         double pw = pow(b, -ex - 1.0);
@@ -49,7 +54,7 @@ double mdl_static_pressure(const mdl_station_t *s, double a_m2, double *mach)
     double g = mdl_gas_gamma(s->tt_k, s->far), r = mdl_gas_r(s->far);
     double q = s->w_kgps * sqrt(r * s->tt_k / g) / (a_m2 * s->pt_pa);
     double qmax = qfun(g, 1.0);
-    double m = mach_from_q(g, q);
+    double m = mach_from_q(g, q, qmax);
     double ps = s->pt_pa * pow(1.0 + 0.5 * (g - 1.0) * m * m, -g / (g - 1.0));
     if (q > qmax) {
         ps *= qmax / q; /* continuation beyond choking keeps the residual monotonic */
