@@ -1406,8 +1406,12 @@ static int newton_core(mdl_engine_t *e, double *x, int max_iter, double tol, boo
         }
         refresh = poor;
         /* refactorise the updated matrix when the updates add up to more
-         * than refac_rel of it (0: after every update) */
-        if (!refresh && broyden && s->upd_abs > refac_rel * s->ax_abs && factor(e) != 0) {
+         * than refac_rel of it (0: after every update); real-time: not again
+         * in a call that has refreshed (the factorisation in hand is of a
+         * fresh Jacobian; the updates wait for the next step), which takes
+         * 2-4 refactorisations of 44 k instructions out of the slowest steps */
+        bool fresh = refac_rel > 0.0 && st->jac_refreshes > 0;
+        if (!refresh && broyden && !fresh && s->upd_abs > refac_rel * s->ax_abs && factor(e) != 0) {
             refresh = true;
         }
     }
