@@ -44,9 +44,10 @@ double mdl_compressor_kernel(const mdl_station_t *in, double pr, double eff, int
             b->w_kgps = w_b[d];
             b->far = far;
             if (w_b[d] > 0.0) {
-                double hb = wh_b[d] / w_b[d], dh = h_out - h_in;
+                double hb = wh_b[d] / w_b[d], dh_io = h_out - h_in;
                 b->tt_k = mdl_gas_t_from_h(
-                    hb, far, dh != 0.0 ? in->tt_k + (t_out - in->tt_k) * (hb - h_in) / dh : t_out);
+                    hb, far,
+                    dh_io != 0.0 ? in->tt_k + (t_out - in->tt_k) * (hb - h_in) / dh_io : t_out);
                 b->pt_pa = wp_b[d] / w_b[d];
             } else {
                 b->tt_k = t_out;
