@@ -173,9 +173,11 @@ __attribute__((noinline)) void bench_steps(int c, int n, double *t, double *tc)
         if (t) {
             t[k] = now_s() - t0;
             tc[k] = cpu_s() - c0;
-            if (getenv("PSSM_BENCH_DEBUG") && t[k] > 1e-3) {
-                fprintf(stderr, "step %d: %.0f us, it %d ref %d rc %d %s\n", k, 1e6 * t[k],
-                        st.iterations, st.jac_refreshes, rc, st.message);
+            const char *dbg = getenv("PSSM_BENCH_DEBUG"); /* threshold, us of thread CPU */
+            if (dbg && tc[k] > 1e-6 * atof(dbg)) {
+                fprintf(stderr, "step %d: %.0f us (CPU %.0f us), it %d ref %d passes %d rc %d %s\n",
+                        k, 1e6 * t[k], 1e6 * tc[k], st.iterations, st.jac_refreshes, st.passes, rc,
+                        st.message);
             }
         }
         s_iter += st.iterations;
@@ -232,10 +234,14 @@ int main(int argc, char **argv)
             (double)s_iter / n_samp, (double)s_ref / n_samp, 100.0 * (double)s_hits / n_samp);
     }
     int nf, nr;
+    size_t peak, size;
+    long refused;
     mdl_engine_klu_counts(&g_e, &nf, &nr);
-    printf("\nKLU numeric factorisations since init (allocating re-pivots): %d; refactorisations "
-           "%d. Broyden updates: %s.\n",
-           nf, nr, g_e.trans.broyden ? "on" : "off");
+    mdl_engine_klu_arena(&g_e, &peak, &size, &refused);
+    printf("\nKLU numeric factorisations (klu_factor: new pivot order, memory from the solver's "
+           "arena, no heap) since init: %d; refactorisations on the carried pivots %d; arena "
+           "peak %zu of %zu bytes. Broyden updates: %s.\n",
+           nf, nr, peak, size, g_e.trans.broyden ? "on" : "off");
     printf("\nWall times on this shared 2-core VM include preemption by other processes; the "
            "thread-CPU column excludes it.\n");
     printf("\nGoals: <= 20 us median, p99.9 <= 60 us, <= 50,000 instructions per step.\n");

@@ -12,3 +12,5 @@ BENCHES += tests/unit/engine/bench_engine_trans.sh
 SCRIPT_TESTS += tests/unit/engine/test_transient_plot.sh
 $(eval $(call unit_test,test_engine_subidle,tests/unit/engine/test_engine_subidle.c tests/unit/alloc_counter.c,model_engine,$(MODEL_ENGINE_LDLIBS)))
 $(call objs,tests/unit/engine/test_engine_subidle.c): EXTRA_CFLAGS := $(MODEL_ENGINE_CFLAGS) -Isim_host/transient -Itests/unit
+$(eval $(call unit_test,test_engine_rt,tests/unit/engine/test_engine_rt.c tests/unit/alloc_counter.c,model_engine,$(MODEL_ENGINE_LDLIBS)))
+$(call objs,tests/unit/engine/test_engine_rt.c): EXTRA_CFLAGS := $(MODEL_ENGINE_CFLAGS) -Itests/unit
