@@ -85,9 +85,8 @@ typedef struct {
     long fails; /* requests refused (arena full): klu_factor fails cleanly */
 } klu_arena_t;
 
-typedef union {
-    size_t n;
-    max_align_t align;
+typedef struct {
+    _Alignas(max_align_t) size_t n; /* block size; the header keeps blocks max-aligned */
 } arena_hdr_t;
 
 static _Thread_local klu_arena_t *t_arena;
@@ -176,7 +175,7 @@ static void klu_memory_install(void)
 /* arena for one numeric factorisation of the 60 x 60 system: measured peak
  * 35 KB per klu_factor (test_engine_rt); 3.7x margin.  If it were full,
  * klu_factor would fail cleanly (singular-Jacobian path, counted as refused). */
-#define KLU_ARENA_BYTES (128u * 1024u)
+#define KLU_ARENA_BYTES ((size_t)128 * 1024)
 
 struct mdl_solver {
     block_t blk[B_COUNT];
@@ -203,7 +202,6 @@ struct mdl_solver {
     double xs[NX], lo[NX], hi[NX], maxstep[NX];
     double lo_beta_steady[2], lo_beta_trans[2]; /* turbine PR floors (HPT, LPT), see set_bounds */
     double r[NX], rt[NX], dx[NX], xt[NX];
-    double jdx[NX], rown[NX];
     int perm[NX], iperm[NX]; /* residual row -> matrix row (and back) */
     int refactor_count, factor_count;
     unsigned jac_stamp;         /* incremented by every finite-difference Jacobian */
