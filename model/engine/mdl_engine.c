@@ -411,6 +411,17 @@ void mdl_engine_free(mdl_engine_t *e)
     e->guess = NULL;
 }
 
+void mdl_engine_in_pla(mdl_engine_in_t *in, double alt_m, double mach, double pla_deg,
+                       double pw_offtake_w)
+{
+    memset(in, 0, sizeof *in);
+    in->alt_m = alt_m;
+    in->mach = mach;
+    in->mode = MDL_MODE_PLA;
+    in->pla_deg = pla_deg;
+    in->pw_offtake_w = pw_offtake_w;
+}
+
 void mdl_engine_design_inputs(const mdl_engine_t *e, mdl_engine_in_t *in)
 {
     memset(in, 0, sizeof *in);

@@ -394,6 +394,10 @@ int mdl_engine_trans_init_windmill(mdl_engine_t *e, double alt_m, double mach, d
                                    double dt_s, mdl_trans_in_t *tin, mdl_trans_out_t *out,
                                    mdl_solve_status_t *st);
 
+/* Steady-state inputs in PLA mode (ISA, dISA 0) at a flight condition. */
+void mdl_engine_in_pla(mdl_engine_in_t *in, double alt_m, double mach, double pla_deg,
+                       double pw_offtake_w);
+
 /* Inputs that reproduce the design point (handles mode). */
 void mdl_engine_design_inputs(const mdl_engine_t *e, mdl_engine_in_t *in);
 

@@ -33,16 +33,6 @@ static void usage(void)
     fprintf(stderr, "usage: pssm_transient [-e ENGINE.cfg] [--hz HZ] [--mach M] fig6 -o OUTDIR\n");
 }
 
-static void pla_in(mdl_engine_in_t *in, double alt, double mach, double pla)
-{
-    memset(in, 0, sizeof *in);
-    in->alt_m = alt;
-    in->mach = mach;
-    in->mode = MDL_MODE_PLA;
-    in->pla_deg = pla;
-    in->pw_offtake_w = 0.0; /* Fig. 6 run without aircraft power offtake (docs/engine.md) */
-}
-
 typedef struct {
     mdl_engine_out_t idle, dry, rh;
 } pts_t;
@@ -95,17 +85,18 @@ static int fig6(const char *dir, double hz, double mach)
     pts_t p;
     mdl_engine_in_t in;
     mdl_solve_status_t st;
-    pla_in(&in, alt, mach, g_d.sched.pla_max_dry_deg);
+    /* Fig. 6 runs without aircraft power offtake (docs/engine.md, Tool) */
+    mdl_engine_in_pla(&in, alt, mach, g_d.sched.pla_max_dry_deg, 0.0);
     if (mdl_engine_solve_steady(&g_e, &in, false, &p.dry, &st) != 0) {
         fprintf(stderr, "pssm_transient: max dry: %s\n", st.message);
         return 1;
     }
-    pla_in(&in, alt, mach, g_d.sched.pla_max_rh_deg);
+    mdl_engine_in_pla(&in, alt, mach, g_d.sched.pla_max_rh_deg, 0.0);
     if (mdl_engine_solve_steady(&g_e, &in, false, &p.rh, &st) != 0) {
         fprintf(stderr, "pssm_transient: max reheat: %s\n", st.message);
         return 1;
     }
-    pla_in(&in, alt, mach, g_d.sched.pla_idle_deg);
+    mdl_engine_in_pla(&in, alt, mach, g_d.sched.pla_idle_deg, 0.0);
     if (mdl_engine_solve_steady(&g_e, &in, false, &p.idle, &st) != 0) {
         fprintf(stderr, "pssm_transient: idle: %s\n", st.message);
         return 1;

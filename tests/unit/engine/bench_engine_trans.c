@@ -62,16 +62,6 @@ static int cmp(const void *a, const void *b)
     return x < y ? -1 : (x > y ? 1 : 0);
 }
 
-static void pla_in(mdl_engine_in_t *in, double alt, double mach, double pla)
-{
-    memset(in, 0, sizeof *in);
-    in->alt_m = alt;
-    in->mach = mach;
-    in->mode = MDL_MODE_PLA;
-    in->pla_deg = pla;
-    in->pw_offtake_w = 80000.0;
-}
-
 /* prepare a case: steady schedule points, transient initialised at idle */
 static int prepare(int c)
 {
@@ -81,15 +71,15 @@ static int prepare(int c)
     double alt = c == 0 ? 0.0 : 8000.0, mach = c == 0 ? 0.0 : 0.9;
     mdl_engine_in_t in;
     mdl_solve_status_t st;
-    pla_in(&in, alt, mach, g_d.sched.pla_max_dry_deg);
+    mdl_engine_in_pla(&in, alt, mach, g_d.sched.pla_max_dry_deg, 80000.0);
     if (mdl_engine_solve_steady(&g_e, &in, false, &g_dry, &st) != 0) {
         return -1;
     }
-    pla_in(&in, alt, mach, g_d.sched.pla_max_rh_deg);
+    mdl_engine_in_pla(&in, alt, mach, g_d.sched.pla_max_rh_deg, 80000.0);
     if (mdl_engine_solve_steady(&g_e, &in, false, &g_rh, &st) != 0) {
         return -1;
     }
-    pla_in(&in, alt, mach, g_d.sched.pla_idle_deg);
+    mdl_engine_in_pla(&in, alt, mach, g_d.sched.pla_idle_deg, 80000.0);
     if (mdl_engine_solve_steady(&g_e, &in, false, &g_idle, &st) != 0) {
         return -1;
     }

@@ -21,35 +21,23 @@
 #include "mdl_gas.h"
 
 #include "alloc_counter.h"
+#include "engine_fixture.h"
 
 /* Allocations are counted in the plain build only (ASan owns malloc). */
 #define COUNT_ALLOCS TEST_ALLOC_INTERPOSED
 
-static char g_root[512];
 static mdl_engine_data_t g_data;
 static mdl_engine_t g_eng;
 
 static void path_of(char *out, size_t n, const char *rel)
 {
-    snprintf(out, n, "%s/%s", g_root, rel);
+    engine_fixture_path(out, n, rel);
 }
 
 static int setup_engine(void **state)
 {
     (void)state;
-    const char *r = getenv("PSSM_ROOT");
-    snprintf(g_root, sizeof g_root, "%s", r ? r : ".");
-    char p[600], err[512];
-    path_of(p, sizeof p, "data/engines/ej200_class.cfg");
-    if (mdl_engine_data_load(p, &g_data, err, sizeof err) != 0) {
-        fprintf(stderr, "load: %s\n", err);
-        return -1;
-    }
-    if (mdl_engine_init(&g_eng, &g_data, err, sizeof err) != 0) {
-        fprintf(stderr, "init: %s\n", err);
-        return -1;
-    }
-    return 0;
+    return engine_fixture_open("data/engines/ej200_class.cfg", &g_data, &g_eng);
 }
 
 static int teardown_engine(void **state)
@@ -575,7 +563,7 @@ static void test_bad_files(void **state)
     static char t[70000];
     char *src = engine_text();
     char abs_maps[700];
-    snprintf(abs_maps, sizeof abs_maps, "\"%s/data/maps/", g_root);
+    snprintf(abs_maps, sizeof abs_maps, "\"%s/data/maps/", engine_fixture_root());
     /* make map/schedule paths absolute so the copy in /tmp finds them */
     static char a[70000], b[70000];
     snprintf(a, sizeof a, "%s", src);
@@ -584,7 +572,8 @@ static void test_bad_files(void **state)
         snprintf(a, sizeof a, "%s", b);
     }
     char sch[700];
-    snprintf(sch, sizeof sch, "schedules = \"%s/data/engines/ej200_class_sched.cfg\";", g_root);
+    snprintf(sch, sizeof sch, "schedules = \"%s/data/engines/ej200_class_sched.cfg\";",
+             engine_fixture_root());
     replace(a, "schedules = \"ej200_class_sched.cfg\";", sch, b, sizeof b);
     snprintf(a, sizeof a, "%s", b);
     replace(a, "w2_kgps = 76.0;", "", t, sizeof t);

@@ -21,6 +21,7 @@
 #include "mdl_engine_data.h"
 
 #include "alloc_counter.h"
+#include "engine_fixture.h"
 
 #define COUNT_ALLOCS TEST_ALLOC_INTERPOSED
 
@@ -31,15 +32,7 @@ static int setup(void **state)
 {
     (void)state;
     test_alloc_install();
-    const char *r = getenv("PSSM_ROOT");
-    char p[600], err[512];
-    snprintf(p, sizeof p, "%s/data/engines/ej200_class.cfg", r ? r : ".");
-    if (mdl_engine_data_load(p, &g_data, err, sizeof err) != 0) {
-        fprintf(stderr, "load: %s\n", err);
-        return -1;
-    }
-    if (mdl_engine_init(&g_eng, &g_data, err, sizeof err) != 0) {
-        fprintf(stderr, "init: %s\n", err);
+    if (engine_fixture_open("data/engines/ej200_class.cfg", &g_data, &g_eng) != 0) {
         return -1;
     }
     return 0;
@@ -50,16 +43,6 @@ static int teardown(void **state)
     (void)state;
     mdl_engine_free(&g_eng);
     return 0;
-}
-
-static void pla_in(mdl_engine_in_t *in, double alt, double mach, double pla)
-{
-    memset(in, 0, sizeof *in);
-    in->alt_m = alt;
-    in->mach = mach;
-    in->mode = MDL_MODE_PLA;
-    in->pla_deg = pla;
-    in->pw_offtake_w = 80000.0;
 }
 
 typedef struct {
@@ -75,9 +58,9 @@ static void run(int repivot, run_end_t *end, int *repivots, long *allocs)
     mdl_engine_in_t in;
     mdl_engine_out_t idle, dry;
     mdl_solve_status_t st;
-    pla_in(&in, 8000.0, 0.9, g_data.sched.pla_max_dry_deg);
+    mdl_engine_in_pla(&in, 8000.0, 0.9, g_data.sched.pla_max_dry_deg, 80000.0);
     assert_int_equal(mdl_engine_solve_steady(&g_eng, &in, false, &dry, &st), 0);
-    pla_in(&in, 8000.0, 0.9, g_data.sched.pla_idle_deg);
+    mdl_engine_in_pla(&in, 8000.0, 0.9, g_data.sched.pla_idle_deg, 80000.0);
     assert_int_equal(mdl_engine_solve_steady(&g_eng, &in, false, &idle, &st), 0);
     mdl_trans_in_t ti;
     mdl_trans_out_t to;
@@ -156,7 +139,7 @@ static void test_free_and_init_again(void **state)
     mdl_engine_in_t in;
     mdl_engine_out_t o1, o2;
     mdl_solve_status_t st;
-    pla_in(&in, 5000.0, 0.8, 60.0);
+    mdl_engine_in_pla(&in, 5000.0, 0.8, 60.0, 80000.0);
     assert_int_equal(mdl_engine_solve_steady(&e2, &in, false, &o2, &st), 0);
     assert_int_equal(mdl_engine_solve_steady(&g_eng, &in, false, &o1, &st), 0);
     assert_true(fabs(o1.fn_n - o2.fn_n) < 1e-6 * o1.fn_n);

@@ -22,6 +22,7 @@
 #include "start_sched.h"
 
 #include "alloc_counter.h"
+#include "engine_fixture.h"
 
 /* Allocations are counted in the plain build only (ASan owns malloc). */
 #define COUNT_ALLOCS  TEST_ALLOC_INTERPOSED
@@ -38,18 +39,7 @@ static mdl_engine_t g_eng;
 static int setup(void **state)
 {
     (void)state;
-    const char *r = getenv("PSSM_ROOT");
-    char p[600], err[512];
-    snprintf(p, sizeof p, "%s/data/engines/ej200_class.cfg", r ? r : ".");
-    if (mdl_engine_data_load(p, &g_data, err, sizeof err) != 0) {
-        fprintf(stderr, "load: %s\n", err);
-        return -1;
-    }
-    if (mdl_engine_init(&g_eng, &g_data, err, sizeof err) != 0) {
-        fprintf(stderr, "init: %s\n", err);
-        return -1;
-    }
-    return 0;
+    return engine_fixture_open("data/engines/ej200_class.cfg", &g_data, &g_eng);
 }
 
 static int teardown(void **state)
@@ -123,10 +113,7 @@ static void run_start_at(double mach, double starter_factor, double fuel_factor,
                          double t_end, start_res_t *r)
 {
     mdl_engine_in_t in;
-    memset(&in, 0, sizeof in);
-    in.mach = mach;
-    in.mode = MDL_MODE_PLA;
-    in.pla_deg = g_data.sched.pla_idle_deg;
+    mdl_engine_in_pla(&in, 0.0, mach, g_data.sched.pla_idle_deg, 0.0);
     mdl_engine_out_t so;
     mdl_solve_status_t st;
     assert_int_equal(mdl_engine_solve_steady(&g_eng, &in, false, &so, &st), 0);
@@ -256,11 +243,7 @@ static void test_rundown_windmill(void **state)
     static const double machs[] = {0.6, 0.9};
     for (int m = 0; m < 2; ++m) {
         mdl_engine_in_t in;
-        memset(&in, 0, sizeof in);
-        in.alt_m = 6000.0;
-        in.mach = machs[m];
-        in.mode = MDL_MODE_PLA;
-        in.pla_deg = g_data.sched.pla_idle_deg;
+        mdl_engine_in_pla(&in, 6000.0, machs[m], g_data.sched.pla_idle_deg, 0.0);
         mdl_trans_in_t ti, wm;
         mdl_trans_out_t to, wo;
         mdl_solve_status_t st;
@@ -297,11 +280,7 @@ static void test_windmill_relight(void **state)
     static const double machs[] = {0.6, 0.9};
     for (int m = 0; m < 2; ++m) {
         mdl_engine_in_t in;
-        memset(&in, 0, sizeof in);
-        in.alt_m = 6000.0;
-        in.mach = machs[m];
-        in.mode = MDL_MODE_PLA;
-        in.pla_deg = g_data.sched.pla_idle_deg;
+        mdl_engine_in_pla(&in, 6000.0, machs[m], g_data.sched.pla_idle_deg, 0.0);
         mdl_engine_out_t so;
         mdl_solve_status_t st;
         assert_int_equal(mdl_engine_solve_steady(&g_eng, &in, false, &so, &st), 0);
@@ -348,10 +327,7 @@ static void test_rundown_to_rest(void **state)
 {
     (void)state;
     mdl_engine_in_t in;
-    memset(&in, 0, sizeof in);
-    in.mach = 0.08;
-    in.mode = MDL_MODE_PLA;
-    in.pla_deg = g_data.sched.pla_idle_deg;
+    mdl_engine_in_pla(&in, 0.0, 0.08, g_data.sched.pla_idle_deg, 0.0);
     mdl_trans_in_t ti;
     mdl_trans_out_t to;
     mdl_solve_status_t st;
@@ -385,9 +361,7 @@ static void test_ground_shutdown_restart(void **state)
 {
     (void)state;
     mdl_engine_in_t in;
-    memset(&in, 0, sizeof in);
-    in.mode = MDL_MODE_PLA;
-    in.pla_deg = g_data.sched.pla_idle_deg;
+    mdl_engine_in_pla(&in, 0.0, 0.0, g_data.sched.pla_idle_deg, 0.0);
     mdl_engine_out_t so;
     mdl_trans_in_t ti;
     mdl_trans_out_t to;

@@ -21,6 +21,7 @@
 #include "mdl_engine_data.h"
 
 #include "alloc_counter.h"
+#include "engine_fixture.h"
 
 /* Allocations are counted in the plain build only (ASan owns malloc). */
 #define COUNT_ALLOCS TEST_ALLOC_INTERPOSED
@@ -32,18 +33,7 @@ static mdl_engine_t g_eng;
 static int setup(void **state)
 {
     (void)state;
-    const char *r = getenv("PSSM_ROOT");
-    char p[600], err[512];
-    snprintf(p, sizeof p, "%s/data/engines/ej200_class.cfg", r ? r : ".");
-    if (mdl_engine_data_load(p, &g_data, err, sizeof err) != 0) {
-        fprintf(stderr, "load: %s\n", err);
-        return -1;
-    }
-    if (mdl_engine_init(&g_eng, &g_data, err, sizeof err) != 0) {
-        fprintf(stderr, "init: %s\n", err);
-        return -1;
-    }
-    return 0;
+    return engine_fixture_open("data/engines/ej200_class.cfg", &g_data, &g_eng);
 }
 
 static int teardown(void **state)
@@ -58,16 +48,6 @@ static double rel(double a, double b)
     return fabs(a - b) / (fabs(b) > 1e-9 ? fabs(b) : 1.0);
 }
 
-static void pla_in(mdl_engine_in_t *in, double alt, double mach, double pla)
-{
-    memset(in, 0, sizeof *in);
-    in->alt_m = alt;
-    in->mach = mach;
-    in->mode = MDL_MODE_PLA;
-    in->pla_deg = pla;
-    in->pw_offtake_w = 80000.0;
-}
-
 /* transient held inputs settle on the steady answer (soakage on) */
 static void test_settle(void **state)
 {
@@ -79,8 +59,8 @@ static void test_settle(void **state)
                                   {0.0, 0.3, 30.0, 110.0}};
     for (size_t k = 0; k < sizeof c / sizeof c[0]; ++k) {
         mdl_engine_in_t a, b;
-        pla_in(&a, c[k][0], c[k][1], c[k][2]);
-        pla_in(&b, c[k][0], c[k][1], c[k][3]);
+        mdl_engine_in_pla(&a, c[k][0], c[k][1], c[k][2], 80000.0);
+        mdl_engine_in_pla(&b, c[k][0], c[k][1], c[k][3], 80000.0);
         mdl_engine_out_t target;
         mdl_solve_status_t st;
         assert_int_equal(mdl_engine_solve_steady(&g_eng, &b, false, &target, &st), 0);
@@ -130,11 +110,11 @@ static void get_sched(sched3_t *s, double alt, double mach)
 {
     mdl_engine_in_t in;
     mdl_solve_status_t st;
-    pla_in(&in, alt, mach, g_data.sched.pla_idle_deg);
+    mdl_engine_in_pla(&in, alt, mach, g_data.sched.pla_idle_deg, 80000.0);
     assert_int_equal(mdl_engine_solve_steady(&g_eng, &in, false, &s->idle, &st), 0);
-    pla_in(&in, alt, mach, g_data.sched.pla_max_dry_deg);
+    mdl_engine_in_pla(&in, alt, mach, g_data.sched.pla_max_dry_deg, 80000.0);
     assert_int_equal(mdl_engine_solve_steady(&g_eng, &in, false, &s->dry, &st), 0);
-    pla_in(&in, alt, mach, g_data.sched.pla_max_rh_deg);
+    mdl_engine_in_pla(&in, alt, mach, g_data.sched.pla_max_rh_deg, 80000.0);
     assert_int_equal(mdl_engine_solve_steady(&g_eng, &in, false, &s->rh, &st), 0);
 }
 
@@ -151,7 +131,7 @@ static void test_step_size(void **state)
         mdl_trans_in_t ti;
         mdl_trans_out_t to;
         mdl_solve_status_t st;
-        pla_in(&in, 0.0, 0.0, g_data.sched.pla_idle_deg);
+        mdl_engine_in_pla(&in, 0.0, 0.0, g_data.sched.pla_idle_deg, 80000.0);
         double dt = 1.0 / hz[h];
         assert_int_equal(mdl_engine_trans_init(&g_eng, &in, dt, &ti, &to, &st), 0);
         int p = 0;
@@ -220,7 +200,7 @@ static void test_slam_idle_max_reheat(void **state)
     mdl_trans_in_t ti;
     mdl_trans_out_t to;
     mdl_solve_status_t st;
-    pla_in(&in, 0.0, 0.0, g_data.sched.pla_idle_deg);
+    mdl_engine_in_pla(&in, 0.0, 0.0, g_data.sched.pla_idle_deg, 80000.0);
     assert_int_equal(mdl_engine_trans_init(&g_eng, &in, 1.0 / 70, &ti, &to, &st), 0);
     mdl_trans_stats_t s0 = g_eng.trans.stats;
     double t_rh = -1.0, t95 = -1.0, n2_prev = to.eng.n2_pct;
@@ -261,7 +241,7 @@ static void run_dry_slam(bool soak, double *fn_at, int n_at, const double *t_at)
     mdl_trans_in_t ti;
     mdl_trans_out_t to;
     mdl_solve_status_t st;
-    pla_in(&in, 0.0, 0.0, g_data.sched.pla_idle_deg);
+    mdl_engine_in_pla(&in, 0.0, 0.0, g_data.sched.pla_idle_deg, 80000.0);
     assert_int_equal(mdl_engine_trans_init(&g_eng, &in, 1.0 / 70, &ti, &to, &st), 0);
     int p = 0;
     for (int k = 1; p < n_at; ++k) {
@@ -307,7 +287,7 @@ static void test_no_alloc_per_step(void **state)
     mdl_trans_in_t ti;
     mdl_trans_out_t to;
     mdl_solve_status_t st;
-    pla_in(&in, 0.0, 0.0, g_data.sched.pla_idle_deg);
+    mdl_engine_in_pla(&in, 0.0, 0.0, g_data.sched.pla_idle_deg, 80000.0);
     assert_int_equal(mdl_engine_trans_init(&g_eng, &in, 1.0 / 70, &ti, &to, &st), 0);
 #if COUNT_ALLOCS
     long a0 = test_alloc_count();
@@ -347,7 +327,7 @@ static void test_random_sequences(void **state)
     mdl_trans_out_t to;
     mdl_solve_status_t st;
     double alt = 3000.0, mach = 0.5;
-    pla_in(&in, alt, mach, 50.0);
+    mdl_engine_in_pla(&in, alt, mach, 50.0, 80000.0);
     assert_int_equal(mdl_engine_trans_init(&g_eng, &in, 1.0 / 70, &ti, &to, &st), 0);
     mdl_trans_stats_t s0 = g_eng.trans.stats;
     mdl_engine_out_t tgt = to.eng, idle;
@@ -366,11 +346,11 @@ static void test_random_sequences(void **state)
             dmach = (m1 - mach) / (double)(seg_end - k);
             double pla = g_data.sched.pla_idle_deg +
                          urand(&seed) * (g_data.sched.pla_max_rh_deg - g_data.sched.pla_idle_deg);
-            pla_in(&in, alt1, m1, pla);
+            mdl_engine_in_pla(&in, alt1, m1, pla, 80000.0);
             if (mdl_engine_solve_steady(&g_eng, &in, false, &tgt, &st) != 0) {
                 continue;
             }
-            pla_in(&in, alt1, m1, g_data.sched.pla_idle_deg);
+            mdl_engine_in_pla(&in, alt1, m1, g_data.sched.pla_idle_deg, 80000.0);
             if (mdl_engine_solve_steady(&g_eng, &in, false, &idle, &st) != 0) {
                 continue;
             }
@@ -438,7 +418,7 @@ static double relight_run(bool igniters, bool *lit_again, double *n2_min)
     mdl_trans_in_t ti;
     mdl_trans_out_t to;
     mdl_solve_status_t st;
-    pla_in(&in, 8000.0, 0.9, 30.0);
+    mdl_engine_in_pla(&in, 8000.0, 0.9, 30.0, 80000.0);
     assert_int_equal(mdl_engine_trans_init(&g_eng, &in, 1.0 / 70, &ti, &to, &st), 0);
     const double wf0 = ti.wf_kgps, n20 = to.eng.n2_pct, r0 = wf0 / to.eng.p3_pa;
     *lit_again = false;
@@ -495,7 +475,7 @@ static void test_lean_extinction(void **state)
     mdl_trans_in_t ti;
     mdl_trans_out_t to;
     mdl_solve_status_t st;
-    pla_in(&in, 0.0, 0.0, g_data.sched.pla_idle_deg);
+    mdl_engine_in_pla(&in, 0.0, 0.0, g_data.sched.pla_idle_deg, 80000.0);
     assert_int_equal(mdl_engine_trans_init(&g_eng, &in, 1.0 / 70, &ti, &to, &st), 0);
     double far0 = to.eng.wf_kgps / to.eng.st[MDL_ST_3].w_kgps, n20 = to.eng.n2_pct;
     ti.wf_kgps *= 0.25;
@@ -523,7 +503,7 @@ static void test_hpc_degradation(void **state)
     mdl_trans_in_t ti;
     mdl_trans_out_t a, b;
     mdl_solve_status_t st;
-    pla_in(&in, 0.0, 0.0, 60.0);
+    mdl_engine_in_pla(&in, 0.0, 0.0, 60.0, 80000.0);
     assert_int_equal(mdl_engine_trans_init(&g_eng, &in, 1.0 / 70, &ti, &a, &st), 0);
     ti.malf.hpc_eff_delta = -0.03;
     for (int k = 1; k <= 70 * 30; ++k) {
@@ -546,7 +526,7 @@ static void test_surge_event(void **state)
     mdl_trans_in_t ti;
     mdl_trans_out_t to;
     mdl_solve_status_t st;
-    pla_in(&in, 0.0, 0.0, g_data.sched.pla_max_dry_deg);
+    mdl_engine_in_pla(&in, 0.0, 0.0, g_data.sched.pla_max_dry_deg, 80000.0);
     assert_int_equal(mdl_engine_trans_init(&g_eng, &in, 1.0 / 70, &ti, &to, &st), 0);
     const double p30 = to.eng.p3_pa, wf0 = ti.wf_kgps;
     double p3_min = p30, p3_lock = 0.0, p3_end = 0.0;
@@ -590,19 +570,15 @@ static void test_surge_event(void **state)
 static void test_second_engine(void **state)
 {
     (void)state;
-    const char *r = getenv("PSSM_ROOT");
-    char p[600], err[512];
-    snprintf(p, sizeof p, "%s/data/engines/f404_class.cfg", r ? r : ".");
     static mdl_engine_data_t d;
     static mdl_engine_t e;
-    assert_int_equal(mdl_engine_data_load(p, &d, err, sizeof err), 0);
-    assert_int_equal(mdl_engine_init(&e, &d, err, sizeof err), 0);
+    assert_int_equal(engine_fixture_open("data/engines/f404_class.cfg", &d, &e), 0);
     mdl_engine_in_t in;
     mdl_engine_out_t idle, dry;
     mdl_solve_status_t st;
-    pla_in(&in, 0.0, 0.0, d.sched.pla_max_dry_deg);
+    mdl_engine_in_pla(&in, 0.0, 0.0, d.sched.pla_max_dry_deg, 80000.0);
     assert_int_equal(mdl_engine_solve_steady(&e, &in, false, &dry, &st), 0);
-    pla_in(&in, 0.0, 0.0, d.sched.pla_idle_deg);
+    mdl_engine_in_pla(&in, 0.0, 0.0, d.sched.pla_idle_deg, 80000.0);
     assert_int_equal(mdl_engine_solve_steady(&e, &in, false, &idle, &st), 0);
     mdl_trans_in_t ti;
     mdl_trans_out_t to;
@@ -634,10 +610,9 @@ static void test_second_engine(void **state)
 /* bad transient data keys: file:line:key messages */
 static void bad_key(const char *from, const char *to, const char *expect)
 {
-    const char *r = getenv("PSSM_ROOT");
-    char root[600], p[700];
-    snprintf(root, sizeof root, "%s", r ? r : ".");
-    snprintf(p, sizeof p, "%s/data/engines/ej200_class.cfg", root);
+    const char *root = engine_fixture_root();
+    char p[700];
+    engine_fixture_path(p, sizeof p, "data/engines/ej200_class.cfg");
     FILE *f = fopen(p, "r");
     assert_non_null(f);
     static char src[40000], out[48000];
@@ -704,7 +679,7 @@ static void test_bad_inputs(void **state)
     mdl_trans_in_t ti;
     mdl_trans_out_t to;
     mdl_solve_status_t st;
-    pla_in(&in, 0.0, 0.0, 50.0);
+    mdl_engine_in_pla(&in, 0.0, 0.0, 50.0, 80000.0);
     assert_int_equal(mdl_engine_trans_init(&g_eng, &in, 0.0, &ti, &to, &st), -2);
     assert_non_null(strstr(st.message, "dt_s"));
     assert_int_equal(mdl_engine_trans_init(&g_eng, &in, 1.0 / 70, &ti, &to, &st), 0);
@@ -749,7 +724,7 @@ static void test_weak_cooling(void **state)
     mdl_trans_in_t ti;
     mdl_trans_out_t a, b, c;
     mdl_solve_status_t st;
-    pla_in(&in, 0.0, 0.0, g_data.sched.pla_max_dry_deg);
+    mdl_engine_in_pla(&in, 0.0, 0.0, g_data.sched.pla_max_dry_deg, 80000.0);
     assert_int_equal(mdl_engine_trans_init(&g_eng, &in, 1.0 / 70, &ti, &a, &st), 0);
     ti.malf.cooling_factor = 0.5;
     for (int k = 1; k <= 70 * 20; ++k) {
