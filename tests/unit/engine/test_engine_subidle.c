@@ -419,6 +419,52 @@ static void test_ground_shutdown_restart(void **state)
     assert_true(hits < 30);
 }
 
+/* the second engine (F404-class file: starter group, other transient groups
+ * at their defaults) starts from its Mach 0.08 windmill with the stand-in
+ * start logic and its own fuel-on speed and light-off fuel: data, not code */
+static void test_second_engine_start(void **state)
+{
+    (void)state;
+    static mdl_engine_data_t d;
+    static mdl_engine_t e;
+    assert_int_equal(engine_fixture_open("data/engines/f404_class.cfg", &d, &e), 0);
+    mdl_engine_in_t in;
+    mdl_engine_in_pla(&in, 0.0, 0.08, d.sched.pla_idle_deg, 0.0);
+    mdl_engine_out_t so;
+    mdl_trans_in_t ti;
+    mdl_trans_out_t to;
+    mdl_solve_status_t st;
+    assert_int_equal(mdl_engine_solve_steady(&e, &in, false, &so, &st), 0);
+    assert_int_equal(mdl_engine_trans_init_windmill(&e, 0.0, 0.08, 0.0, DT, &ti, &to, &st), 0);
+    double n2_wm = to.eng.n2_pct, t_lit = -1.0, t_idle = -1.0, tgt_max = 0.0;
+    sim_start_sched_t s;
+    sim_start_sched_init(&s, so.wf_kgps, so.n2_pct);
+    /* its own start schedule: fuel on at 22 % N2 with 0.015 kg/s light-off fuel
+     * (the EJ200-class 15 % / 0.02 kg/s over-temperatures this smaller core:
+     * 1173 K at light-off) */
+    s.fuel_n2_pct = 22.0;
+    s.wf_lightoff_kgps = 0.015;
+    int hits = 0;
+    for (int k = 1; k <= 70 * 60; ++k) {
+        sim_start_sched_step(&s, k * DT, &to, &ti);
+        int rc = mdl_engine_trans_step(&e, &ti, DT, &to, &st);
+        assert_true(rc >= 0 && finite_out(&to));
+        hits += rc;
+        t_lit = t_lit < 0.0 && to.flame_on ? k * DT : t_lit;
+        t_idle = t_idle < 0.0 && to.eng.n2_pct >= so.n2_pct - 1.0 ? k * DT : t_idle;
+        tgt_max = to.eng.st[MDL_ST_45].tt_k > tgt_max ? to.eng.st[MDL_ST_45].tt_k : tgt_max;
+    }
+    print_message("%s start, Mach 0.08 SLS windmill (N2 %.2f %%): light-off %.1f s, idle "
+                  "(N2 %.1f %%) at %.1f s, peak TGT %.0f K, budget hits %d of 4200\n",
+                  d.name, n2_wm, t_lit, so.n2_pct, t_idle, tgt_max, hits);
+    assert_true(t_lit > 0.0 && t_lit < 10.0);
+    assert_true(t_idle > 5.0 && t_idle <= 60.0);
+    assert_true(tgt_max < TGT_START_LIMIT_K);
+    assert_true(fabs(to.eng.n2_pct - so.n2_pct) < 1.0);
+    assert_true(hits < 30);
+    mdl_engine_free(&e);
+}
+
 /* xorshift64* */
 static double urand(uint64_t *s)
 {
@@ -483,12 +529,12 @@ static void test_random_subidle(void **state)
 int main(void)
 {
     const struct CMUnitTest tests[] = {
-        cmocka_unit_test(test_windmill_vs_mach), cmocka_unit_test(test_start_nominal),
-        cmocka_unit_test(test_start_from_rest),  cmocka_unit_test(test_start_no_igniters),
-        cmocka_unit_test(test_start_hung),       cmocka_unit_test(test_start_hot),
-        cmocka_unit_test(test_rundown_windmill), cmocka_unit_test(test_windmill_relight),
-        cmocka_unit_test(test_rundown_to_rest),  cmocka_unit_test(test_ground_shutdown_restart),
-        cmocka_unit_test(test_random_subidle),
+        cmocka_unit_test(test_windmill_vs_mach),    cmocka_unit_test(test_start_nominal),
+        cmocka_unit_test(test_start_from_rest),     cmocka_unit_test(test_start_no_igniters),
+        cmocka_unit_test(test_start_hung),          cmocka_unit_test(test_start_hot),
+        cmocka_unit_test(test_rundown_windmill),    cmocka_unit_test(test_windmill_relight),
+        cmocka_unit_test(test_rundown_to_rest),     cmocka_unit_test(test_ground_shutdown_restart),
+        cmocka_unit_test(test_second_engine_start), cmocka_unit_test(test_random_subidle),
     };
     return cmocka_run_group_tests(tests, setup, teardown);
 }
