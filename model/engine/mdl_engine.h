@@ -284,6 +284,7 @@ typedef struct {
     double refactor_rel;  /* refactorise when Broyden changes exceed this share of |J| */
     bool lazy;            /* refactor the Broyden-updated matrix only on poor contraction */
     bool predict;         /* start from the linear extrapolation of the last two steps */
+    bool condensed;       /* condensed (sequential) Newton on the free unknowns (default) */
     double dt_prev_s;
     int max_iter;         /* iteration budget per step (5) */
     double tol;           /* scaled residual tolerance */
@@ -325,6 +326,7 @@ typedef struct {
     mdl_solver_opts_t solver_opts;
     mdl_engine_size_t size;
     struct mdl_solver *solver;
+    struct mdl_cond *cond; /* condensed transient Newton (mdl_engine_cond.c) */
     struct mdl_guess_table *guess;
     /* operating context of the current evaluation */
     mdl_engine_in_t in;

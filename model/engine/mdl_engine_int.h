@@ -62,4 +62,22 @@ int mdl_engine_check_inputs(const mdl_engine_t *e, const mdl_engine_in_t *in,
 /* physical unknowns of the last converged point (benchmarks, transient start) */
 void mdl_engine_last_x(mdl_engine_t *e, double *x);
 
+/* sequential (condensed) evaluation (mdl_engine_solver.c) and the condensed
+ * real-time Newton of the transient (mdl_engine_cond.c, docs/engine.md) */
+void mdl_solver_seq_pass(mdl_engine_t *e, double *x, double *r, int first, bool out);
+int mdl_solver_seq_layout(const mdl_engine_t *e, int *cols, int *rows, int *first, int nmax);
+int mdl_solver_n_blocks(void);
+void mdl_solver_bounds(mdl_engine_t *e, const double **xs, const double **lo, const double **hi,
+                       const double **maxstep);
+const char *mdl_solver_row_name(const mdl_engine_t *e, int row);
+int mdl_cond_create(mdl_engine_t *e);
+void mdl_cond_destroy(mdl_engine_t *e);
+/* Jacobian of the condensed system at x (stations recomputed) and its LU */
+int mdl_cond_prepare(mdl_engine_t *e, double *x);
+/* the carried condensed Jacobian is valid for step dt_s */
+bool mdl_cond_carry_ok(const mdl_engine_t *e, double dt_s);
+void mdl_cond_invalidate(mdl_engine_t *e);
+int mdl_cond_newton(mdl_engine_t *e, double *x, int max_iter, double tol, bool carry,
+                    double refresh_ratio, mdl_solve_status_t *st);
+
 #endif

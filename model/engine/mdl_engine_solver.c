@@ -969,6 +969,11 @@ int mdl_solver_create(mdl_engine_t *e, char *err, size_t err_len)
         return -1;
     }
     e->solver = s;
+    if (mdl_cond_create(e) != 0) {
+        snprintf(err, err_len, "engine solver: condensed solver layout or memory failed");
+        mdl_solver_destroy(e);
+        return -1;
+    }
     return 0;
 }
 
@@ -978,6 +983,7 @@ void mdl_solver_destroy(mdl_engine_t *e)
     if (!s) {
         return;
     }
+    mdl_cond_destroy(e);
     if (s->num) {
         t_arena = &s->arena;
         klu_free_numeric(&s->num, &s->common);
@@ -1023,6 +1029,97 @@ void mdl_solver_outputs(mdl_engine_t *e, const double *x, mdl_engine_out_t *out)
     for (int b = 0; b < B_COUNT; ++b) {
         s->blk[b].fn(e, x, r, out);
     }
+}
+
+/* ----- sequential (condensed) evaluation, used by mdl_engine_cond.c -----
+ * The blocks are evaluated in their (topological) order; after each block
+ * its own outputs (torn stations, component powers) are set to the values it
+ * computed, so every "computed minus torn" row is zero by construction and
+ * only the free rows remain.  A computed value outside the unknown's bounds
+ * is clipped and the clipped amount stays in its row (the iterate is then
+ * not a solution, as in the torn scheme). */
+void mdl_solver_seq_pass(mdl_engine_t *e, double *x, double *r, int first, bool out)
+{
+    struct mdl_solver *s = e->solver;
+    mdl_engine_out_t *o = out ? s->eval_out : NULL;
+    for (int b = first; b < B_COUNT; ++b) {
+        const block_t *bk = &s->blk[b];
+        bk->fn(e, x, r, o);
+        for (int m = 0; m < bk->n_in; ++m) {
+            int row = bk->own_row[m];
+            if (row < 0) {
+                continue;
+            }
+            int j = bk->in[m];
+            double v = x[j] + r[row] * s->xs[j];
+            double c = v < s->lo[j] ? s->lo[j] : (v > s->hi[j] ? s->hi[j] : v);
+            x[j] = c;
+            r[row] = (v - c) / s->xs[j];
+        }
+    }
+}
+
+int mdl_solver_seq_layout(const mdl_engine_t *e, int *cols, int *rows, int *first, int nmax)
+{
+    const struct mdl_solver *s = e->solver;
+    bool own_x[NX] = {false}, own_r[NX] = {false};
+    for (int b = 0; b < B_COUNT; ++b) {
+        const block_t *bk = &s->blk[b];
+        for (int m = 0; m < bk->n_in; ++m) {
+            if (bk->own_row[m] >= 0) {
+                own_x[bk->in[m]] = true;
+                own_r[bk->own_row[m]] = true;
+            }
+        }
+    }
+    int nc = 0, nr = 0;
+    for (int j = 0; j < NX; ++j) {
+        if (!own_x[j]) {
+            if (nc >= nmax) {
+                return -1;
+            }
+            int fb = B_COUNT;
+            for (int b = B_COUNT - 1; b >= 0; --b) {
+                for (int m = 0; m < s->blk[b].n_in; ++m) {
+                    if (s->blk[b].in[m] == j) {
+                        fb = b;
+                    }
+                }
+            }
+            first[nc] = fb;
+            cols[nc++] = j;
+        }
+        if (!own_r[j]) {
+            if (nr >= nmax) {
+                return -1;
+            }
+            rows[nr++] = j;
+        }
+    }
+    return nc == nr ? nc : -1;
+}
+
+int mdl_solver_n_blocks(void)
+{
+    return B_COUNT;
+}
+
+void mdl_solver_bounds(mdl_engine_t *e, const double **xs, const double **lo, const double **hi,
+                       const double **maxstep)
+{
+    struct mdl_solver *s = e->solver;
+    const double *lob = e->trans.active ? s->lo_beta_trans : s->lo_beta_steady;
+    s->lo[X_BH] = lob[0];
+    s->lo[X_BL] = lob[1];
+    *xs = s->xs;
+    *lo = s->lo;
+    *hi = s->hi;
+    *maxstep = s->maxstep;
+}
+
+const char *mdl_solver_row_name(const mdl_engine_t *e, int row)
+{
+    return (row >= 0 && row < NX) ? e->solver->rname[row] : "?";
 }
 
 /* finite-difference Jacobian, block by block, in scaled columns */

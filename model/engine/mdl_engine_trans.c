@@ -103,6 +103,7 @@ int mdl_engine_trans_init(mdl_engine_t *e, const mdl_engine_in_t *steady_in, dou
     t->refactor_rel = 0.01;
     t->broyden = true;
     t->predict = true;
+    t->condensed = true;
     t->dt_prev_s = dt_s;
     t->in = *tin;
     t->dt_s = dt_s;
@@ -119,7 +120,7 @@ int mdl_engine_trans_init(mdl_engine_t *e, const mdl_engine_in_t *steady_in, dou
     op_of(e, tin, &op);
     mdl_engine_set_boundary(e, &op);
     /* final initialisation point: Jacobian of the transient system */
-    if (mdl_solver_prepare(e, x) != 0) {
+    if (mdl_solver_prepare(e, x) != 0 || mdl_cond_prepare(e, x) != 0) {
         snprintf(st->message, sizeof st->message, "transient Jacobian singular at init");
         t->active = false;
         return -1;
@@ -172,6 +173,16 @@ static void flame_logic(mdl_engine_t *e, const mdl_trans_in_t *in, double wf_kgp
     }
 }
 
+/* the step's Newton: condensed (default) or on the 60-unknown torn system */
+static int newton(mdl_engine_t *e, double *x, int max_iter, bool carry, mdl_solve_status_t *st)
+{
+    const mdl_trans_state_t *t = &e->trans;
+    if (t->condensed) {
+        return mdl_cond_newton(e, x, max_iter, t->tol, carry, t->refresh_ratio, st);
+    }
+    return mdl_solver_newton_rt(e, x, max_iter, t->tol, carry, t->broyden, t->refresh_ratio, st);
+}
+
 /* one implicit-Euler step of dt_s with an iteration budget (inputs checked) */
 static int step_core(mdl_engine_t *e, const mdl_trans_in_t *in, double dt_s, int max_iter,
                      mdl_trans_out_t *out, mdl_solve_status_t *st)
@@ -193,11 +204,13 @@ static int step_core(mdl_engine_t *e, const mdl_trans_in_t *in, double dt_s, int
     }
     x[X_WF] = op.wf_kgps;
     x[X_A8] = op.a8_m2;
-    bool carry = mdl_solver_jac_stamp(e) == t->jac_stamp && fabs(dt_s / t->jac_dt_s - 1.0) < 0.01;
+    bool carry = t->condensed ? mdl_cond_carry_ok(e, dt_s)
+                              : mdl_solver_jac_stamp(e) == t->jac_stamp &&
+                                    fabs(dt_s / t->jac_dt_s - 1.0) < 0.01;
     /* the residual passes write the block outputs as they go: the last pass of a
      * converged solve is at the returned iterate, so no extra output pass */
     mdl_solver_set_eval_out(e, &out->eng);
-    int rc = mdl_solver_newton_rt(e, x, max_iter, t->tol, carry, t->broyden, t->refresh_ratio, st);
+    int rc = newton(e, x, max_iter, carry, st);
     if (rc != 0 && !(st->max_resid < 1e-3) && pf != 0.0 && st->iterations < max_iter) {
         /* the extrapolation overshot: the rest of the budget from the last
          * state, fresh Jacobian */
@@ -205,8 +218,7 @@ static int step_core(mdl_engine_t *e, const mdl_trans_in_t *in, double dt_s, int
         memcpy(x, t->x, sizeof x);
         x[X_WF] = op.wf_kgps;
         x[X_A8] = op.a8_m2;
-        rc = mdl_solver_newton_rt(e, x, max_iter - st->iterations, t->tol, false, t->broyden,
-                                  t->refresh_ratio, &st2);
+        rc = newton(e, x, max_iter - st->iterations, false, &st2);
         st2.iterations += st->iterations;
         st2.jac_refreshes += st->jac_refreshes;
         st2.passes += st->passes;
@@ -226,6 +238,7 @@ static int step_core(mdl_engine_t *e, const mdl_trans_in_t *in, double dt_s, int
         x[X_A8] = op.a8_m2;
         t->stats.fallbacks++;
         t->jac_stamp--; /* force a refresh */
+        mdl_cond_invalidate(e);
         rc = -1;
     } else {
         t->jac_stamp = mdl_solver_jac_stamp(e);
@@ -511,7 +524,7 @@ int mdl_engine_trans_init_windmill(mdl_engine_t *e, double alt_m, double mach, d
     t->n2_old_rel = t->x[X_N2];
     double x[NX];
     memcpy(x, t->x, sizeof x);
-    if (mdl_solver_prepare(e, x) != 0) {
+    if (mdl_solver_prepare(e, x) != 0 || mdl_cond_prepare(e, x) != 0) {
         snprintf(st->message, sizeof st->message, "transient Jacobian singular at windmill init");
         return -1;
     }

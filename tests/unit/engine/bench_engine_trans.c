@@ -114,6 +114,10 @@ static int prepare(int c)
     if (rr) {
         g_e.trans.refactor_rel = atof(rr);
     }
+    const char *cd = getenv("PSSM_TRANS_COND");
+    if (cd) {
+        g_e.trans.condensed = atoi(cd) != 0;
+    }
     const char *lz = getenv("PSSM_TRANS_LAZY");
     if (lz) {
         g_e.trans.lazy = atoi(lz) != 0;
