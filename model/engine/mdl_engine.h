@@ -265,6 +265,7 @@ typedef struct {
 typedef struct {
     long steps, budget_hits, refreshes, iterations, passes, fallbacks, retries;
     long rest_steps; /* steps taken in the rest regime (no matching solve) */
+    long torn_steps; /* steps solved on the torn system (condensed scheme on: after a hit) */
     int last_iterations, last_refreshes;
     double last_resid;
 } mdl_trans_stats_t;
@@ -285,6 +286,10 @@ typedef struct {
     bool lazy;            /* refactor the Broyden-updated matrix only on poor contraction */
     bool predict;         /* start from the linear extrapolation of the last two steps */
     bool condensed;       /* condensed (sequential) Newton on the free unknowns (default) */
+    int torn_hold;        /* steps left on the torn system after a condensed budget hit */
+    int torn_hold_steps;  /* that hold (70: 1 s at 70 Hz) */
+    bool last_condensed;  /* the previous step's solve was condensed */
+    double torn_n2_rel;   /* torn system below this N2 (sub-idle, 0.2), back above 1.1x it */
     double dt_prev_s;
     int max_iter;         /* iteration budget per step (5) */
     double tol;           /* scaled residual tolerance */

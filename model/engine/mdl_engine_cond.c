@@ -32,6 +32,7 @@ struct mdl_cond {
     double jac[NC * NC]; /* d r_row[i] / d (x_col[j] / xs) , row major */
     double lu[NC * NC];
     int piv[NC];
+    double inv[NC * NC]; /* the carried inverse, row major (Broyden updates act on it) */
     bool valid;
     double dt_s; /* step size of the last refresh */
     double r[NX], rt[NX], rj[NX], xt[NX], xj[NX], xbest[NX];
@@ -160,27 +161,58 @@ static int jacobian(mdl_engine_t *e, const double *x, const double *r, const dou
     return work * 100 / nb;
 }
 
-/* Broyden's good update on the scaled step du (NC) and residual change */
-static void broyden(struct mdl_cond *c, const double *du, const double *r0, const double *r1)
+/* inverse of the refreshed Jacobian from its LU */
+static int invert(struct mdl_cond *c)
 {
-    double dd = 0.0;
-    for (int j = 0; j < NC; ++j) {
-        dd += du[j] * du[j];
+    if (lu_factor(c) != 0) {
+        return -1;
     }
-    if (!(dd > 1e-300)) {
-        return;
+    for (int j = 0; j < NC; ++j) {
+        double b[NC] = {0.0};
+        b[j] = 1.0;
+        lu_solve(c, b);
+        for (int i = 0; i < NC; ++i) {
+            c->inv[i * NC + j] = b[i];
+        }
+    }
+    return 0;
+}
+
+/* Broyden's good update in inverse form (Sherman-Morrison: the same matrix
+ * as the rank-one secant update of the Jacobian, J+ du = dr, without a new
+ * factorisation): H+ = H + (du - H dr) (du' H) / (du' H dr); du scaled step,
+ * dr residual change on the free rows.  -1 if the denominator vanishes. */
+static int broyden(struct mdl_cond *c, const double *du, const double *r0, const double *r1)
+{
+    double dr[NC], hy[NC], sh[NC];
+    double den = 0.0, sn = 0.0, hn = 0.0;
+    for (int i = 0; i < NC; ++i) {
+        dr[i] = r1[c->row[i]] - r0[c->row[i]];
+        sh[i] = 0.0;
     }
     for (int i = 0; i < NC; ++i) {
-        double jd = 0.0;
-        const double *ji = &c->jac[i * NC];
+        const double *hr = &c->inv[i * NC];
+        double v = 0.0;
         for (int j = 0; j < NC; ++j) {
-            jd += ji[j] * du[j];
+            v += hr[j] * dr[j];
+            sh[j] += du[i] * hr[j];
         }
-        double q = (r1[c->row[i]] - r0[c->row[i]] - jd) / dd;
+        hy[i] = v;
+        den += du[i] * v;
+        sn += du[i] * du[i];
+        hn += v * v;
+    }
+    if (!(fabs(den) > 1e-12 * sqrt(sn * hn)) || !(sn > 1e-300)) {
+        return -1;
+    }
+    for (int i = 0; i < NC; ++i) {
+        double q = (du[i] - hy[i]) / den;
+        double *hr = &c->inv[i * NC];
         for (int j = 0; j < NC; ++j) {
-            c->jac[i * NC + j] += q * du[j];
+            hr[j] += q * sh[j];
         }
     }
+    return 0;
 }
 
 static double norm2(const double *r)
@@ -214,7 +246,7 @@ int mdl_cond_prepare(mdl_engine_t *e, double *x)
     mdl_solver_bounds(e, &xs, &lo, &hi, &ms);
     mdl_solver_seq_pass(e, x, c->r, 0, false);
     jacobian(e, x, c->r, xs, hi);
-    c->valid = lu_factor(c) == 0;
+    c->valid = invert(c) == 0;
     c->dt_s = e->trans.dt_s;
     return c->valid ? 0 : -1;
 }
@@ -255,17 +287,24 @@ int mdl_cond_newton(mdl_engine_t *e, double *x, int max_iter, double tol, bool c
             passes_x100 += jacobian(e, x, c->r, xs, hi);
             st->jac_refreshes++;
             c->dt_s = e->trans.dt_s;
-            c->valid = lu_factor(c) == 0;
+            c->valid = invert(c) == 0;
             if (!c->valid) {
                 snprintf(st->message, sizeof st->message, "singular condensed Jacobian");
                 break;
             }
         }
-        double d[NC];
+        double d[NC], rc[NC];
         for (int i = 0; i < NC; ++i) {
-            d[i] = -c->r[c->row[i]];
+            rc[i] = c->r[c->row[i]];
         }
-        lu_solve(c, d);
+        for (int i = 0; i < NC; ++i) {
+            const double *hr = &c->inv[i * NC];
+            double v = 0.0;
+            for (int j = 0; j < NC; ++j) {
+                v -= hr[j] * rc[j];
+            }
+            d[i] = v;
+        }
         /* step limits and bounds (as the torn Newton) */
         double alpha = 1.0;
         for (int k = 0; k < NC; ++k) {
@@ -306,12 +345,6 @@ int mdl_cond_newton(mdl_engine_t *e, double *x, int max_iter, double tol, bool c
             break;
         }
         double ratio = sqrt(fnew / (f > 0.0 ? f : 1e-300));
-        if (getenv("COND_DBG")) {
-            int w2;
-            double ri = norminf(c->rt, &w2);
-            fprintf(stderr, "  it %d ref %d alpha %.3g f %.3e -> %.3e ratio %.3f worst %s %.3e\n",
-                    it, refresh, alpha, sqrt(f), sqrt(fnew), ratio, mdl_solver_row_name(e, w2), ri);
-        }
         bool poor = !(ratio < refresh_ratio);
         if (!poor) {
             double du[NC];
@@ -319,9 +352,8 @@ int mdl_cond_newton(mdl_engine_t *e, double *x, int max_iter, double tol, bool c
                 int j = c->col[k];
                 du[k] = (c->xt[j] - x[j]) / xs[j];
             }
-            broyden(c, du, c->r, c->rt);
-            if (lu_factor(c) != 0) {
-                poor = true; /* the update made it singular: refresh */
+            if (broyden(c, du, c->r, c->rt) != 0) {
+                poor = true; /* no secant information: refresh */
             }
         }
         memcpy(x, c->xt, sizeof c->xt);

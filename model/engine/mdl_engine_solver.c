@@ -34,6 +34,7 @@ typedef struct {
     int own_row[MAX_IN]; /* >= 0: the input is this block's own torn output, r = (c - x)/s
                             depends on it through that row only, with d r / d u = -1 */
     int n_rows, rows[MAX_ROWS];
+    int n_own, own_x[MAX_IN], own_r[MAX_IN]; /* own outputs: unknown, row (sequential pass) */
 } block_t;
 
 enum { B_FAN = 0, B_DUCT, B_HPC, B_BURN, B_HPT, B_LPT, B_MIX, B_RH, B_NOZ, B_CTL, B_COUNT };
@@ -602,6 +603,8 @@ static void add_in(block_t *b, int j)
 
 static void add_out(block_t *b, int j, int row)
 {
+    b->own_x[b->n_own] = j;
+    b->own_r[b->n_own++] = row;
     b->own_row[b->n_in] = row;
     b->in[b->n_in++] = j;
 }
@@ -1045,12 +1048,8 @@ void mdl_solver_seq_pass(mdl_engine_t *e, double *x, double *r, int first, bool 
     for (int b = first; b < B_COUNT; ++b) {
         const block_t *bk = &s->blk[b];
         bk->fn(e, x, r, o);
-        for (int m = 0; m < bk->n_in; ++m) {
-            int row = bk->own_row[m];
-            if (row < 0) {
-                continue;
-            }
-            int j = bk->in[m];
+        for (int m = 0; m < bk->n_own; ++m) {
+            int j = bk->own_x[m], row = bk->own_r[m];
             double v = x[j] + r[row] * s->xs[j];
             double c = v < s->lo[j] ? s->lo[j] : (v > s->hi[j] ? s->hi[j] : v);
             x[j] = c;

@@ -104,6 +104,9 @@ int mdl_engine_trans_init(mdl_engine_t *e, const mdl_engine_in_t *steady_in, dou
     t->broyden = true;
     t->predict = true;
     t->condensed = true;
+    t->torn_hold_steps = 0; /* 10 / 35: more budget hits in the cycles (docs/engine.md) */
+    t->last_condensed = true;
+    t->torn_n2_rel = 0.2;
     t->dt_prev_s = dt_s;
     t->in = *tin;
     t->dt_s = dt_s;
@@ -174,10 +177,11 @@ static void flame_logic(mdl_engine_t *e, const mdl_trans_in_t *in, double wf_kgp
 }
 
 /* the step's Newton: condensed (default) or on the 60-unknown torn system */
-static int newton(mdl_engine_t *e, double *x, int max_iter, bool carry, mdl_solve_status_t *st)
+static int newton(mdl_engine_t *e, double *x, int max_iter, bool cond, bool carry,
+                  mdl_solve_status_t *st)
 {
     const mdl_trans_state_t *t = &e->trans;
-    if (t->condensed) {
+    if (cond) {
         return mdl_cond_newton(e, x, max_iter, t->tol, carry, t->refresh_ratio, st);
     }
     return mdl_solver_newton_rt(e, x, max_iter, t->tol, carry, t->broyden, t->refresh_ratio, st);
@@ -204,13 +208,22 @@ static int step_core(mdl_engine_t *e, const mdl_trans_in_t *in, double dt_s, int
     }
     x[X_WF] = op.wf_kgps;
     x[X_A8] = op.a8_m2;
-    bool carry = t->condensed ? mdl_cond_carry_ok(e, dt_s)
-                              : mdl_solver_jac_stamp(e) == t->jac_stamp &&
-                                    fabs(dt_s / t->jac_dt_s - 1.0) < 0.01;
+    /* condensed Newton (mdl_engine_cond.c) above torn_n2_rel N2 (hysteresis
+     * 10 %); below it, the torn 60-unknown system, more robust where the gas
+     * path chain is strongly nonlinear (run-down and start below ~20 % N2:
+     * unchoked nozzle near NPR 1, bypass check valve).  Option: also for
+     * torn_hold_steps steps after a condensed budget hit.  A switch starts on
+     * a fresh Jacobian. */
+    double n2_sw = t->torn_n2_rel * (t->last_condensed ? 1.0 : 1.1); /* hysteresis */
+    bool cond = t->condensed && t->torn_hold == 0 && !(t->x[X_N2] < n2_sw);
+    bool carry =
+        cond ? mdl_cond_carry_ok(e, dt_s)
+             : mdl_solver_jac_stamp(e) == t->jac_stamp && fabs(dt_s / t->jac_dt_s - 1.0) < 0.01;
+    carry = carry && cond == t->last_condensed;
     /* the residual passes write the block outputs as they go: the last pass of a
      * converged solve is at the returned iterate, so no extra output pass */
     mdl_solver_set_eval_out(e, &out->eng);
-    int rc = newton(e, x, max_iter, carry, st);
+    int rc = newton(e, x, max_iter, cond, carry, st);
     if (rc != 0 && !(st->max_resid < 1e-3) && pf != 0.0 && st->iterations < max_iter) {
         /* the extrapolation overshot: the rest of the budget from the last
          * state, fresh Jacobian */
@@ -218,7 +231,7 @@ static int step_core(mdl_engine_t *e, const mdl_trans_in_t *in, double dt_s, int
         memcpy(x, t->x, sizeof x);
         x[X_WF] = op.wf_kgps;
         x[X_A8] = op.a8_m2;
-        rc = newton(e, x, max_iter - st->iterations, false, &st2);
+        rc = newton(e, x, max_iter - st->iterations, cond, false, &st2);
         st2.iterations += st->iterations;
         st2.jac_refreshes += st->jac_refreshes;
         st2.passes += st->passes;
@@ -245,6 +258,13 @@ static int step_core(mdl_engine_t *e, const mdl_trans_in_t *in, double dt_s, int
     }
     if (st->jac_refreshes > 0) {
         t->jac_dt_s = dt_s;
+    }
+    t->last_condensed = cond;
+    t->stats.torn_steps += cond ? 0 : 1;
+    if (t->condensed && rc != 0) {
+        t->torn_hold = t->torn_hold_steps;
+    } else if (t->torn_hold > 0) {
+        t->torn_hold--;
     }
     t->stats.steps++;
     t->stats.iterations += st->iterations;

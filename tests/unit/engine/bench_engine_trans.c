@@ -25,6 +25,26 @@ static mdl_trans_out_t g_to;
 static sim_start_sched_t g_ss;
 
 /* start case: windmill at Mach 0.08 SLS, start schedule towards idle */
+/* PSSM_TRANS_COND=0: the torn 60-unknown Newton for every step;
+ * PSSM_TRANS_HOLD=N: steps on the torn system after a condensed budget hit;
+ * PSSM_TRANS_TORN_N2=F: torn system below N2 = F (relative) */
+static void knob_cond(void)
+{
+    const char *cd = getenv("PSSM_TRANS_COND");
+    if (cd) {
+        g_e.trans.condensed = atoi(cd) != 0;
+        g_e.trans.last_condensed = g_e.trans.condensed;
+    }
+    const char *th = getenv("PSSM_TRANS_HOLD");
+    if (th) {
+        g_e.trans.torn_hold_steps = atoi(th);
+    }
+    const char *tn = getenv("PSSM_TRANS_TORN_N2");
+    if (tn) {
+        g_e.trans.torn_n2_rel = atof(tn);
+    }
+}
+
 static int prepare_start(void)
 {
     mdl_engine_in_t in;
@@ -39,6 +59,7 @@ static int prepare_start(void)
         return -1;
     }
     sim_start_sched_init(&g_ss, g_idle.wf_kgps, g_idle.n2_pct);
+    knob_cond();
     return 0;
 }
 
@@ -114,10 +135,7 @@ static int prepare(int c)
     if (rr) {
         g_e.trans.refactor_rel = atof(rr);
     }
-    const char *cd = getenv("PSSM_TRANS_COND");
-    if (cd) {
-        g_e.trans.condensed = atoi(cd) != 0;
-    }
+    knob_cond();
     const char *lz = getenv("PSSM_TRANS_LAZY");
     if (lz) {
         g_e.trans.lazy = atoi(lz) != 0;
@@ -209,7 +227,8 @@ int main(int argc, char **argv)
             return 1;
         }
         bench_steps(c, atoi(argv[2]), NULL, NULL);
-        printf("iterations %ld refreshes %ld hits %ld\n", s_iter, s_ref, s_hits);
+        printf("iterations %ld refreshes %ld hits %ld torn-steps %ld\n", s_iter, s_ref, s_hits,
+               g_e.trans.stats.torn_steps);
         return 0;
     }
     enum { STEPS = 560, REPS = 10, N_MAX = 2800 * 3 };

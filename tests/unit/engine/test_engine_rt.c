@@ -69,8 +69,9 @@ typedef struct {
 
 /* open-loop ramp idle -> max dry handles over 2 s at 8 km Mach 0.9, 4 s in
  * all; every `repivot` steps (0: never) the next factorisation is forced to
- * choose a new pivot order */
-static void run(int repivot, run_end_t *end, int *repivots, long *allocs)
+ * choose a new pivot order; cond: the condensed Newton (default) or the torn
+ * 60-unknown system, whose KLU factorisations the re-pivots exercise */
+static void run(int repivot, bool cond, run_end_t *end, int *repivots, long *allocs)
 {
     mdl_engine_in_t in;
     mdl_engine_out_t idle, dry;
@@ -82,6 +83,8 @@ static void run(int repivot, run_end_t *end, int *repivots, long *allocs)
     mdl_trans_in_t ti;
     mdl_trans_out_t to;
     assert_int_equal(mdl_engine_trans_init(&g_eng, &in, 1.0 / 70, &ti, &to, &st), 0);
+    g_eng.trans.condensed = cond;
+    g_eng.trans.last_condensed = cond;
     int f0, r0;
     mdl_engine_klu_counts(&g_eng, &f0, &r0);
     long a0 = test_alloc_count();
@@ -112,11 +115,12 @@ static void run(int repivot, run_end_t *end, int *repivots, long *allocs)
 static void test_repivot_no_alloc(void **state)
 {
     (void)state;
-    run_end_t ref, rp;
-    int nref, nrp;
-    long aref, arp;
-    run(0, &ref, &nref, &aref);
-    run(10, &rp, &nrp, &arp);
+    run_end_t ref, rp, cd;
+    int nref, nrp, ncd;
+    long aref, arp, acd;
+    run(0, false, &ref, &nref, &aref);
+    run(10, false, &rp, &nrp, &arp);
+    run(0, true, &cd, &ncd, &acd);
     size_t peak, size;
     long refused;
     mdl_engine_klu_arena(&g_eng, &peak, &size, &refused);
@@ -125,6 +129,9 @@ static void test_repivot_no_alloc(void **state)
                   nref, nrp, aref, arp, peak, size, refused);
     print_message("end FN %.1f / %.1f N, N2 %.5f / %.5f %%, budget hits %ld / %ld\n", ref.fn_n,
                   rp.fn_n, ref.n2_pct, rp.n2_pct, ref.hits, rp.hits);
+    print_message("condensed: end FN %.1f N, N2 %.5f %%, budget hits %ld, allocations %ld, "
+                  "KLU factorisations %d\n",
+                  cd.fn_n, cd.n2_pct, cd.hits, acd, ncd);
     /* every forced request is served at the next factorisation (the
      * Broyden refactorisations come every few steps) */
     assert_true(nrp >= 10);
@@ -133,10 +140,17 @@ static void test_repivot_no_alloc(void **state)
 #if COUNT_ALLOCS
     assert_int_equal(aref, 0);
     assert_int_equal(arp, 0);
+    assert_int_equal(acd, 0);
 #else
     (void)aref;
     (void)arp;
+    (void)acd;
 #endif
+    /* the condensed scheme solves the same equations: same trajectory to the
+     * tolerance, and no KLU factorisation at all */
+    assert_int_equal(ncd, 0);
+    assert_true(fabs(cd.fn_n - ref.fn_n) < 1e-4 * ref.fn_n);
+    assert_true(fabs(cd.n2_pct - ref.n2_pct) < 1e-4 * ref.n2_pct);
     /* a new pivot order changes rounding only: the trajectories agree to the
      * solver tolerance (1e-5 on scaled residuals) */
     assert_true(fabs(rp.fn_n - ref.fn_n) < 1e-4 * ref.fn_n);

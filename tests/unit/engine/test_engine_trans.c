@@ -419,12 +419,14 @@ static void test_random_sequences(void **state)
     const mdl_trans_stats_t *s = &g_eng.trans.stats;
     long n = s->steps - s0.steps;
     print_message("random sequences: %ld steps, %ld bad, budget hit in %ld (%.3f %%), "
-                  "%.2f iterations, %.4f refreshes, %.2f passes per step, %ld fallbacks\n",
+                  "%.2f iterations, %.4f refreshes, %.2f passes per step, %ld fallbacks, "
+                  "%ld steps on the torn system\n",
                   n, bad, s->budget_hits - s0.budget_hits,
                   100.0 * (double)(s->budget_hits - s0.budget_hits) / (double)n,
                   (double)(s->iterations - s0.iterations) / (double)n,
                   (double)(s->refreshes - s0.refreshes) / (double)n,
-                  (double)(s->passes - s0.passes) / (double)n, s->fallbacks - s0.fallbacks);
+                  (double)(s->passes - s0.passes) / (double)n, s->fallbacks - s0.fallbacks,
+                  s->torn_steps - s0.torn_steps);
     assert_int_equal(bad, 0);
     assert_true(n >= n_steps);
 }
