@@ -32,7 +32,7 @@ struct mdl_cond {
     double jac[NC * NC]; /* d r_row[i] / d (x_col[j] / xs) , row major */
     double lu[NC * NC];
     int piv[NC];
-    double inv[NC * NC]; /* the carried inverse, row major (Broyden updates act on it) */
+    double inv[NC][NC]; /* the carried inverse, row major (Broyden updates act on it) */
     bool valid;
     double dt_s; /* step size of the last refresh */
     double r[NX], rt[NX], rj[NX], xt[NX], xj[NX], xbest[NX];
@@ -172,7 +172,7 @@ static int invert(struct mdl_cond *c)
         b[j] = 1.0;
         lu_solve(c, b);
         for (int i = 0; i < NC; ++i) {
-            c->inv[i * NC + j] = b[i];
+            c->inv[i][j] = b[i];
         }
     }
     return 0;
@@ -191,7 +191,7 @@ static int broyden(struct mdl_cond *c, const double *du, const double *r0, const
         sh[i] = 0.0;
     }
     for (int i = 0; i < NC; ++i) {
-        const double *hr = &c->inv[i * NC];
+        const double *hr = c->inv[i];
         double v = 0.0;
         for (int j = 0; j < NC; ++j) {
             v += hr[j] * dr[j];
@@ -207,7 +207,7 @@ static int broyden(struct mdl_cond *c, const double *du, const double *r0, const
     }
     for (int i = 0; i < NC; ++i) {
         double q = (du[i] - hy[i]) / den;
-        double *hr = &c->inv[i * NC];
+        double *hr = c->inv[i];
         for (int j = 0; j < NC; ++j) {
             hr[j] += q * sh[j];
         }
@@ -215,20 +215,30 @@ static int broyden(struct mdl_cond *c, const double *du, const double *r0, const
     return 0;
 }
 
-static double norm2(const double *r)
+/* norms of the residual: the free rows, and all rows if a value was clipped
+ * (otherwise the other rows are exactly zero) */
+static double norm2(const struct mdl_cond *c, const double *r, bool clipped)
 {
     double v = 0.0;
-    for (int i = 0; i < NX; ++i) {
-        v += r[i] * r[i];
+    if (clipped) {
+        for (int i = 0; i < NX; ++i) {
+            v += r[i] * r[i];
+        }
+        return v;
+    }
+    for (int k = 0; k < NC; ++k) {
+        double q = r[c->row[k]];
+        v += q * q;
     }
     return v;
 }
 
-static double norminf(const double *r, int *arg)
+static double norminf(const struct mdl_cond *c, const double *r, bool clipped, int *arg)
 {
     double v = 0.0;
-    int a = 0;
-    for (int i = 0; i < NX; ++i) {
+    int a = c->row[0];
+    for (int k = 0; k < (clipped ? NX : NC); ++k) {
+        int i = clipped ? k : c->row[k];
         double q = fabs(r[i]);
         if (!(q <= v)) { /* NaN counts as worst */
             v = q;
@@ -265,15 +275,15 @@ int mdl_cond_newton(mdl_engine_t *e, double *x, int max_iter, double tol, bool c
         int j = c->col[k];
         x[j] = x[j] < lo[j] ? lo[j] : (x[j] > hi[j] ? hi[j] : x[j]);
     }
-    mdl_solver_seq_pass(e, x, c->r, 0, true);
+    bool clip = mdl_solver_seq_pass(e, x, c->r, 0, true), clipt = false;
     passes_x100 += 100;
-    double f = norm2(c->r), fbest = f;
+    double f = norm2(c, c->r, clip), fbest = f;
     memcpy(c->xbest, x, sizeof c->xbest);
     bool refresh = !(carry && c->valid);
     int it;
     for (it = 0; it < max_iter; ++it) {
         int worst;
-        double rinf = norminf(c->r, &worst);
+        double rinf = norminf(c, c->r, clip, &worst);
         st->max_resid = rinf;
         st->worst_index = worst;
         if (rinf < tol) {
@@ -298,7 +308,7 @@ int mdl_cond_newton(mdl_engine_t *e, double *x, int max_iter, double tol, bool c
             rc[i] = c->r[c->row[i]];
         }
         for (int i = 0; i < NC; ++i) {
-            const double *hr = &c->inv[i * NC];
+            const double *hr = c->inv[i];
             double v = 0.0;
             for (int j = 0; j < NC; ++j) {
                 v -= hr[j] * rc[j];
@@ -332,9 +342,9 @@ int mdl_cond_newton(mdl_engine_t *e, double *x, int max_iter, double tol, bool c
                 double v = x[j] + alpha * d[k];
                 c->xt[j] = v < lo[j] ? lo[j] : (v > hi[j] ? hi[j] : v);
             }
-            mdl_solver_seq_pass(e, c->xt, c->rt, 0, true);
+            clipt = mdl_solver_seq_pass(e, c->xt, c->rt, 0, true);
             passes_x100 += 100;
-            fnew = norm2(c->rt);
+            fnew = norm2(c, c->rt, clipt);
             if (isfinite(fnew) && fnew < (1.0 - 1e-4 * alpha) * f) {
                 break;
             }
@@ -358,6 +368,7 @@ int mdl_cond_newton(mdl_engine_t *e, double *x, int max_iter, double tol, bool c
         }
         memcpy(x, c->xt, sizeof c->xt);
         memcpy(c->r, c->rt, sizeof c->r);
+        clip = clipt;
         f = fnew;
         if (f < fbest) {
             fbest = f;
@@ -367,9 +378,9 @@ int mdl_cond_newton(mdl_engine_t *e, double *x, int max_iter, double tol, bool c
     }
     if (!st->converged && fbest < f) {
         memcpy(x, c->xbest, sizeof c->xbest); /* best estimate */
-        mdl_solver_seq_pass(e, x, c->r, 0, true);
+        clip = mdl_solver_seq_pass(e, x, c->r, 0, true);
         passes_x100 += 100;
-        st->max_resid = norminf(c->r, &st->worst_index);
+        st->max_resid = norminf(c, c->r, clip, &st->worst_index);
     }
     st->iterations = it;
     st->passes = passes_x100 / 100;

@@ -64,7 +64,8 @@ void mdl_engine_last_x(mdl_engine_t *e, double *x);
 
 /* sequential (condensed) evaluation (mdl_engine_solver.c) and the condensed
  * real-time Newton of the transient (mdl_engine_cond.c, docs/engine.md) */
-void mdl_solver_seq_pass(mdl_engine_t *e, double *x, double *r, int first, bool out);
+/* true if a computed value was clipped to its bounds (its row keeps the rest) */
+bool mdl_solver_seq_pass(mdl_engine_t *e, double *x, double *r, int first, bool out);
 int mdl_solver_seq_layout(const mdl_engine_t *e, int *cols, int *rows, int *first, int nmax);
 int mdl_solver_n_blocks(void);
 void mdl_solver_bounds(mdl_engine_t *e, const double **xs, const double **lo, const double **hi,

@@ -1041,21 +1041,29 @@ void mdl_solver_outputs(mdl_engine_t *e, const double *x, mdl_engine_out_t *out)
  * only the free rows remain.  A computed value outside the unknown's bounds
  * is clipped and the clipped amount stays in its row (the iterate is then
  * not a solution, as in the torn scheme). */
-void mdl_solver_seq_pass(mdl_engine_t *e, double *x, double *r, int first, bool out)
+bool mdl_solver_seq_pass(mdl_engine_t *e, double *x, double *r, int first, bool out)
 {
     struct mdl_solver *s = e->solver;
     mdl_engine_out_t *o = out ? s->eval_out : NULL;
+    bool clipped = false;
     for (int b = first; b < B_COUNT; ++b) {
         const block_t *bk = &s->blk[b];
         bk->fn(e, x, r, o);
         for (int m = 0; m < bk->n_own; ++m) {
             int j = bk->own_x[m], row = bk->own_r[m];
             double v = x[j] + r[row] * s->xs[j];
-            double c = v < s->lo[j] ? s->lo[j] : (v > s->hi[j] ? s->hi[j] : v);
-            x[j] = c;
-            r[row] = (v - c) / s->xs[j];
+            if (v >= s->lo[j] && v <= s->hi[j]) {
+                x[j] = v;
+                r[row] = 0.0;
+            } else { /* outside, or NaN (stays in its row) */
+                double c = v < s->lo[j] ? s->lo[j] : (v > s->hi[j] ? s->hi[j] : v);
+                x[j] = c;
+                r[row] = isfinite(v) ? (v - c) / s->xs[j] : v;
+                clipped = true;
+            }
         }
     }
+    return clipped;
 }
 
 int mdl_solver_seq_layout(const mdl_engine_t *e, int *cols, int *rows, int *first, int nmax)

@@ -45,17 +45,24 @@ void mdl_nozzle_kernel(const mdl_station_t *in, double a8_m2, double cd, double 
             r->a9_m2 = ar * a8_m2;
             r->p9_pa = p_amb_pa;
         } else {
-            /* supersonic Mach for a9_a8_max */
-            double lo = 1.0, hi = me;
-            for (int i = 0; i < 60; ++i) {
-                double mid = 0.5 * (lo + hi);
-                if (area_ratio(g, mid) < a9_a8_max) {
-                    lo = mid;
-                } else {
-                    hi = mid;
+            /* supersonic Mach for a9_a8_max: Newton from the ideal-expansion
+             * Mach me (above the root; A/A* is convex and increasing for
+             * M > 1, so the iterates fall monotonically onto it), with
+             * d(A/A*)/dM = A/A* (M^2 - 1) / (M (1 + (g - 1) M^2 / 2)) */
+            double m9 = me;
+            for (int i = 0; i < 30; ++i) {
+                double a = area_ratio(g, m9);
+                double q = 1.0 + 0.5 * (g - 1.0) * m9 * m9;
+                double da = a * (m9 * m9 - 1.0) / (m9 * q);
+                double dm = (a - a9_a8_max) / da;
+                m9 -= dm;
+                if (!(m9 > 1.0)) {
+                    m9 = 1.0 + 1e-9;
+                }
+                if (fabs(dm) < 1e-13 * m9) {
+                    break;
                 }
             }
-            double m9 = 0.5 * (lo + hi);
             r->a9_m2 = a9_a8_max * a8_m2;
             r->p9_pa = in->pt_pa * pow(1.0 + 0.5 * (g - 1.0) * m9 * m9, -g / (g - 1.0));
         }
