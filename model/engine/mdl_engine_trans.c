@@ -2,11 +2,13 @@
  * Transient (state-space) mode of the engine model.
  *
  * States: N1, N2 (and the three metal temperatures when heat soakage is on),
- * plus the burner flame flag.  Each step solves the same 60 x 60 matching
- * problem as the steady state with the two shaft rows replaced by the
- * implicit-Euler spool equations (mdl_spool.c), on the Jacobian carried from
- * the previous step (Schubert/Broyden updates, finite-difference refresh only
- * when a Newton step contracts poorly), within a fixed iteration budget.
+ * plus the burner flame flag.  Each step solves the same matching problem as
+ * the steady state with the two shaft rows replaced by the implicit-Euler
+ * spool equations (mdl_spool.c): by default condensed to its 10 free unknowns
+ * (mdl_engine_cond.c), below 20 % N2 on the 60 x 60 torn system; either on a
+ * Jacobian carried from the previous step (Broyden updates, finite-difference
+ * refresh only when a Newton step contracts poorly), within a fixed
+ * iteration budget.
  * Zero allocations per step.  docs/engine.md, "Transient mode".
  */
 #include <math.h>

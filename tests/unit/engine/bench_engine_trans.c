@@ -265,6 +265,13 @@ int main(int argc, char **argv)
            "arena, no heap) since init: %d; refactorisations on the carried pivots %d; arena "
            "peak %zu of %zu bytes. Broyden updates: %s.\n",
            nf, nr, peak, size, g_e.trans.broyden ? "on" : "off");
+    if (g_e.trans.condensed) {
+        printf("\nNewton scheme: condensed (10 free unknowns, dense inverse with Broyden updates, "
+               "no KLU); the torn 60-unknown system (KLU) below %.0f %% N2.\n",
+               100.0 * g_e.trans.torn_n2_rel);
+    } else {
+        printf("\nNewton scheme: torn 60-unknown system (KLU) for every step.\n");
+    }
     printf("\nWall times on this shared 2-core VM include preemption by other processes; the "
            "thread-CPU column excludes it.\n");
     printf("\nGoals: <= 20 us median, p99.9 <= 60 us, <= 50,000 instructions per step.\n");
