@@ -128,6 +128,10 @@ typedef struct {
 } mdl_noz_res_t;
 void mdl_nozzle_kernel(const mdl_station_t *in, double a8_m2, double cd, double cfg,
                        double a9_a8_max, double p_amb_pa, mdl_noz_res_t *r);
+/* the kernel in two parts: flow (capacity, A9, P9) and thrust (V9, FG) */
+void mdl_nozzle_flow(const mdl_station_t *in, double a8_m2, double cd, double a9_a8_max,
+                     double p_amb_pa, mdl_noz_res_t *r);
+void mdl_nozzle_thrust(const mdl_station_t *in, double cfg, double p_amb_pa, mdl_noz_res_t *r);
 double mdl_afterbody_drag(const mdl_engine_data_t *d, double mach, double q_pa, double a9_m2);
 
 /* ---- spools (mdl_spool.c): drag, starter, acceleration power ---- */
@@ -147,9 +151,11 @@ double mdl_spool_offtake_frac(double n2_rel);
 double mdl_soak_heat_w(const mdl_engine_t *e, int k, const mdl_station_t *g);
 /* remove q from the stream's enthalpy */
 void mdl_soak_apply(mdl_station_t *s, double q_w);
-/* metal temperature after dt (exact exponential of the first-order lag) */
-double mdl_soak_update(const mdl_engine_t *e, int k, double t_metal_k, const mdl_station_t *g,
-                       double dt_s);
+/* metal temperature of component k after dt from the state's (exact exponential of
+ * the first-order lag behind g), and in q_w the heat flow at the state's metal
+ * temperature (mdl_soak_heat_w), with one film-coefficient evaluation */
+double mdl_soak_advance(const mdl_engine_t *e, int k, const mdl_station_t *g, double dt_s,
+                        double *q_w);
 
 /* ---- HPC surge event model (mdl_surge.c): sets trans.surge_dw / surge_deff ---- */
 void mdl_surge_update(mdl_engine_t *e, const mdl_trans_in_t *in, double wf_kgps, double dt_s);

@@ -382,6 +382,7 @@ int mdl_cond_newton(mdl_engine_t *e, double *x, int max_iter, double tol, bool c
         passes_x100 += 100;
         st->max_resid = norminf(c, c->r, clip, &st->worst_index);
     }
+    mdl_solver_seq_finish(e); /* the thrust of the returned iterate */
     st->iterations = it;
     st->passes = passes_x100 / 100;
     const char *wn = mdl_solver_row_name(e, st->worst_index); /* no snprintf per step */

@@ -66,6 +66,9 @@ void mdl_engine_last_x(mdl_engine_t *e, double *x);
  * real-time Newton of the transient (mdl_engine_cond.c, docs/engine.md) */
 /* true if a computed value was clipped to its bounds (its row keeps the rest) */
 bool mdl_solver_seq_pass(mdl_engine_t *e, double *x, double *r, int first, bool out);
+/* after the last output pass of a sequential Newton: the nozzle thrust of
+ * that pass's iterate into the evaluation outputs */
+void mdl_solver_seq_finish(mdl_engine_t *e);
 int mdl_solver_seq_layout(const mdl_engine_t *e, int *cols, int *rows, int *first, int nmax);
 int mdl_solver_n_blocks(void);
 void mdl_solver_bounds(mdl_engine_t *e, const double **xs, const double **lo, const double **hi,

@@ -213,6 +213,10 @@ struct mdl_solver {
     long lazy_refactors;
     double xbest[NX];
     char rname[NX][24];
+    /* sequential passes: the nozzle thrust waits for the final iterate */
+    bool defer_thrust;
+    mdl_station_t noz_in;
+    mdl_noz_res_t noz;
 };
 
 static const char *const xname_scalar[X_NSCALAR] = {"w2",     "n1",       "bpr",       "fan_rline",
@@ -535,11 +539,20 @@ static void blk_rh(mdl_engine_t *e, const double *x, double *r, mdl_engine_out_t
 
 static void blk_noz(mdl_engine_t *e, const double *x, double *r, mdl_engine_out_t *o)
 {
+    struct mdl_solver *s = e->solver;
     mdl_station_t in = xst(x, T_7);
     mdl_noz_res_t n;
-    mdl_nozzle_kernel(&in, x[X_A8], e->data.cd8, e->data.cfg, e->data.a9_a8_max, e->p_amb_pa, &n);
+    mdl_nozzle_flow(&in, x[X_A8], e->data.cd8, e->data.a9_a8_max, e->p_amb_pa, &n);
     r[R_NOZ_FLOW] = (n.w_cap_kgps - in.w_kgps) / e->size.st_des[MDL_ST_7].w_kgps;
     if (o) {
+        /* thrust (an output only): now, or once for the final iterate of a
+         * sequential Newton (mdl_solver_seq_finish) */
+        if (s->defer_thrust) {
+            s->noz_in = in;
+            s->noz = n;
+        } else {
+            mdl_nozzle_thrust(&in, e->data.cfg, e->p_amb_pa, &n);
+        }
         o->st[MDL_ST_8] = in;
         o->fg_n = n.fg_n;
         o->a8_m2 = x[X_A8];
@@ -1046,6 +1059,7 @@ bool mdl_solver_seq_pass(mdl_engine_t *e, double *x, double *r, int first, bool 
     struct mdl_solver *s = e->solver;
     mdl_engine_out_t *o = out ? s->eval_out : NULL;
     bool clipped = false;
+    s->defer_thrust = true;
     for (int b = first; b < B_COUNT; ++b) {
         const block_t *bk = &s->blk[b];
         bk->fn(e, x, r, o);
@@ -1063,7 +1077,17 @@ bool mdl_solver_seq_pass(mdl_engine_t *e, double *x, double *r, int first, bool 
             }
         }
     }
+    s->defer_thrust = false;
     return clipped;
+}
+
+void mdl_solver_seq_finish(mdl_engine_t *e)
+{
+    struct mdl_solver *s = e->solver;
+    if (s->eval_out) {
+        mdl_nozzle_thrust(&s->noz_in, e->data.cfg, e->p_amb_pa, &s->noz);
+        s->eval_out->fg_n = s->noz.fg_n;
+    }
 }
 
 int mdl_solver_seq_layout(const mdl_engine_t *e, int *cols, int *rows, int *first, int nmax)

@@ -145,8 +145,7 @@ static void soak_advance(mdl_engine_t *e, mdl_trans_out_t *out, double dt_s)
     mdl_trans_state_t *t = &e->trans;
     for (int k = 0; k < MDL_SOAK_N; ++k) {
         const mdl_station_t *g = soak_gas(&out->eng, k);
-        double tm = mdl_soak_update(e, k, t->t_metal_k[k], g, dt_s);
-        out->q_soak_w[k] = mdl_soak_heat_w(e, k, g);
+        double tm = mdl_soak_advance(e, k, g, dt_s, &out->q_soak_w[k]);
         out->dt_metal_k_per_s[k] = (tm - t->t_metal_k[k]) / dt_s;
         t->t_metal_k[k] = tm;
         out->t_metal_k[k] = tm;
@@ -242,9 +241,11 @@ static int step_core(mdl_engine_t *e, const mdl_trans_in_t *in, double dt_s, int
     }
     mdl_solver_set_eval_out(e, NULL);
     bool finite = isfinite(st->max_resid) && st->max_resid < 1.0;
+    double z = 0.0; /* x * 0 is NaN for a NaN or infinite x, else zero */
     for (int i = 0; i < NX; ++i) {
-        finite = finite && isfinite(x[i]);
+        z += x[i] * 0.0;
     }
+    finite = finite && z == 0.0;
     if (!finite) {
         /* never propagate NaN or a wild iterate: hold the previous state,
          * rebuild the Jacobian next step */

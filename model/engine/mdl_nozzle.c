@@ -27,9 +27,26 @@ static double v_expand(const mdl_station_t *in, double p_pa)
     return dh > 0.0 ? sqrt(2.0 * dh) : 0.0;
 }
 
+/* jet velocity and gross thrust of a flow solution r (mdl_nozzle_flow) */
+void mdl_nozzle_thrust(const mdl_station_t *in, double cfg, double p_amb_pa, mdl_noz_res_t *r)
+{
+    r->v9_mps = v_expand(in, r->p9_pa);
+    r->fg_n = cfg * (in->w_kgps * r->v9_mps + (r->p9_pa - p_amb_pa) * r->a9_m2);
+}
+
 void mdl_nozzle_kernel(const mdl_station_t *in, double a8_m2, double cd, double cfg,
                        double a9_a8_max, double p_amb_pa, mdl_noz_res_t *r)
 {
+    mdl_nozzle_flow(in, a8_m2, cd, a9_a8_max, p_amb_pa, r);
+    mdl_nozzle_thrust(in, cfg, p_amb_pa, r);
+}
+
+/* flow capacity, exit area and pressure (no thrust: v9_mps, fg_n left 0) */
+void mdl_nozzle_flow(const mdl_station_t *in, double a8_m2, double cd, double a9_a8_max,
+                     double p_amb_pa, mdl_noz_res_t *r)
+{
+    r->v9_mps = 0.0;
+    r->fg_n = 0.0;
     double g = mdl_gas_gamma(in->tt_k, in->far), rg = mdl_gas_r(in->far);
     double npr = in->pt_pa / p_amb_pa;
     double crit = pow(0.5 * (g + 1.0), g / (g - 1.0));
@@ -85,8 +102,6 @@ void mdl_nozzle_kernel(const mdl_station_t *in, double a8_m2, double cd, double 
         r->a9_m2 = a8_m2;
         r->p9_pa = p_amb_pa;
     }
-    r->v9_mps = v_expand(in, r->p9_pa);
-    r->fg_n = cfg * (in->w_kgps * r->v9_mps + (r->p9_pa - p_amb_pa) * r->a9_m2);
 }
 
 double mdl_afterbody_drag(const mdl_engine_data_t *d, double mach, double q_pa, double a9_m2)

@@ -36,17 +36,21 @@ void mdl_soak_apply(mdl_station_t *s, double q_w)
     if (s->w_kgps <= 1e-9) {
         return;
     }
-    double h = mdl_gas_h(s->tt_k, s->far) - q_w / s->w_kgps;
-    s->tt_k = mdl_gas_t_from_h(h, s->far, s->tt_k);
+    double dh = q_w / s->w_kgps;
+    double h = mdl_gas_h(s->tt_k, s->far) - dh;
+    /* first guess one Newton step ahead: T - dh / cp(T) */
+    s->tt_k = mdl_gas_t_from_h(h, s->far, s->tt_k - dh / mdl_gas_cp(s->tt_k, s->far));
 }
 
-double mdl_soak_update(const mdl_engine_t *e, int k, double t_metal_k, const mdl_station_t *g,
-                       double dt_s)
+double mdl_soak_advance(const mdl_engine_t *e, int k, const mdl_station_t *g, double dt_s,
+                        double *q_w)
 {
+    double tm = e->trans.t_metal_k[k];
     if (!e->data.soak_on) {
+        *q_w = 0.0;
         return g->tt_k;
     }
-    double ha = ha_wpk(e, k, g);
-    double a = ha * dt_s / e->data.soak_mcp_jpk[k];
-    return g->tt_k + (t_metal_k - g->tt_k) * exp(-a);
+    double ha = ha_wpk(e, k, g); /* once for both */
+    *q_w = e->trans.active ? ha * (g->tt_k - tm) : 0.0;
+    return g->tt_k + (tm - g->tt_k) * exp(-ha * dt_s / e->data.soak_mcp_jpk[k]);
 }
