@@ -20,7 +20,9 @@ static double ha_wpk(const mdl_engine_t *e, int k, const mdl_station_t *g)
     static const int st_des[MDL_SOAK_N] = {MDL_ST_4, MDL_ST_41, MDL_ST_45};
     double w_des = e->size.st_des[st_des[k]].w_kgps;
     double wr = g->w_kgps > 0.0 ? g->w_kgps / w_des : 0.0;
-    return d->soak_mcp_jpk[k] / d->soak_tau_s[k] * pow(wr, d->soak_flow_exp);
+    /* wr^n as exp(n ln wr): the same to rounding, fewer instructions than pow */
+    double f = wr > 0.0 ? exp(d->soak_flow_exp * log(wr)) : pow(wr, d->soak_flow_exp);
+    return d->soak_mcp_jpk[k] / d->soak_tau_s[k] * f;
 }
 
 double mdl_soak_heat_w(const mdl_engine_t *e, int k, const mdl_station_t *g)
