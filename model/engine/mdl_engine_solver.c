@@ -217,6 +217,7 @@ struct mdl_solver {
     bool defer_thrust;
     mdl_station_t noz_in;
     mdl_noz_res_t noz;
+    double noz_a8_m2;
 };
 
 static const char *const xname_scalar[X_NSCALAR] = {"w2",     "n1",       "bpr",       "fan_rline",
@@ -542,7 +543,7 @@ static void blk_noz(mdl_engine_t *e, const double *x, double *r, mdl_engine_out_
     struct mdl_solver *s = e->solver;
     mdl_station_t in = xst(x, T_7);
     mdl_noz_res_t n;
-    mdl_nozzle_flow(&in, x[X_A8], e->data.cd8, e->data.a9_a8_max, e->p_amb_pa, &n);
+    mdl_nozzle_flow(&in, x[X_A8], e->data.cd8, e->p_amb_pa, &n);
     r[R_NOZ_FLOW] = (n.w_cap_kgps - in.w_kgps) / e->size.st_des[MDL_ST_7].w_kgps;
     if (o) {
         /* thrust (an output only): now, or once for the final iterate of a
@@ -550,8 +551,9 @@ static void blk_noz(mdl_engine_t *e, const double *x, double *r, mdl_engine_out_
         if (s->defer_thrust) {
             s->noz_in = in;
             s->noz = n;
+            s->noz_a8_m2 = x[X_A8];
         } else {
-            mdl_nozzle_thrust(&in, e->data.cfg, e->p_amb_pa, &n);
+            mdl_nozzle_thrust(&in, x[X_A8], e->data.a9_a8_max, e->data.cfg, e->p_amb_pa, &n);
         }
         o->st[MDL_ST_8] = in;
         o->fg_n = n.fg_n;
@@ -1085,8 +1087,10 @@ void mdl_solver_seq_finish(mdl_engine_t *e)
 {
     struct mdl_solver *s = e->solver;
     if (s->eval_out) {
-        mdl_nozzle_thrust(&s->noz_in, e->data.cfg, e->p_amb_pa, &s->noz);
+        mdl_nozzle_thrust(&s->noz_in, s->noz_a8_m2, e->data.a9_a8_max, e->data.cfg, e->p_amb_pa,
+                          &s->noz);
         s->eval_out->fg_n = s->noz.fg_n;
+        s->eval_out->a9_m2 = s->noz.a9_m2;
     }
 }
 

@@ -27,40 +27,19 @@ static double v_expand(const mdl_station_t *in, double p_pa)
     return dh > 0.0 ? sqrt(2.0 * dh) : 0.0;
 }
 
-/* jet velocity and gross thrust of a flow solution r (mdl_nozzle_flow) */
-void mdl_nozzle_thrust(const mdl_station_t *in, double cfg, double p_amb_pa, mdl_noz_res_t *r)
+/* exit area and pressure (the divergent section), jet velocity and gross
+ * thrust of a flow solution r (mdl_nozzle_flow) */
+void mdl_nozzle_thrust(const mdl_station_t *in, double a8_m2, double a9_a8_max, double cfg,
+                       double p_amb_pa, mdl_noz_res_t *r)
 {
-    r->v9_mps = v_expand(in, r->p9_pa);
-    r->fg_n = cfg * (in->w_kgps * r->v9_mps + (r->p9_pa - p_amb_pa) * r->a9_m2);
-}
-
-void mdl_nozzle_kernel(const mdl_station_t *in, double a8_m2, double cd, double cfg,
-                       double a9_a8_max, double p_amb_pa, mdl_noz_res_t *r)
-{
-    mdl_nozzle_flow(in, a8_m2, cd, a9_a8_max, p_amb_pa, r);
-    mdl_nozzle_thrust(in, cfg, p_amb_pa, r);
-}
-
-/* flow capacity, exit area and pressure (no thrust: v9_mps, fg_n left 0) */
-void mdl_nozzle_flow(const mdl_station_t *in, double a8_m2, double cd, double a9_a8_max,
-                     double p_amb_pa, mdl_noz_res_t *r)
-{
-    r->v9_mps = 0.0;
-    r->fg_n = 0.0;
-    double g = mdl_gas_gamma(in->tt_k, in->far), rg = mdl_gas_r(in->far);
-    double npr = in->pt_pa / p_amb_pa;
-    double crit = pow(0.5 * (g + 1.0), g / (g - 1.0));
-    double a8e = cd * a8_m2;
-    double base = a8e * in->pt_pa / sqrt(rg * in->tt_k);
-    r->npr = npr;
-    if (npr >= crit) {
-        r->choked = true;
-        r->w_cap_kgps = base * sqrt(g) * pow(2.0 / (g + 1.0), (g + 1.0) / (2.0 * (g - 1.0)));
-        double me = sqrt(2.0 / (g - 1.0) * (pow(npr, (g - 1.0) / g) - 1.0));
+    r->a9_m2 = a8_m2;
+    r->p9_pa = p_amb_pa;
+    if (r->choked) {
+        double g = mdl_gas_gamma(in->tt_k, in->far);
+        double me = sqrt(2.0 / (g - 1.0) * (pow(r->npr, (g - 1.0) / g) - 1.0));
         double ar = area_ratio(g, me);
         if (ar <= a9_a8_max) {
             r->a9_m2 = ar * a8_m2;
-            r->p9_pa = p_amb_pa;
         } else {
             /* supersonic Mach for a9_a8_max: Newton from the ideal-expansion
              * Mach me (above the root; A/A* is convex and increasing for
@@ -83,6 +62,36 @@ void mdl_nozzle_flow(const mdl_station_t *in, double a8_m2, double cd, double a9
             r->a9_m2 = a9_a8_max * a8_m2;
             r->p9_pa = in->pt_pa * pow(1.0 + 0.5 * (g - 1.0) * m9 * m9, -g / (g - 1.0));
         }
+    }
+    r->v9_mps = v_expand(in, r->p9_pa);
+    r->fg_n = cfg * (in->w_kgps * r->v9_mps + (r->p9_pa - p_amb_pa) * r->a9_m2);
+}
+
+void mdl_nozzle_kernel(const mdl_station_t *in, double a8_m2, double cd, double cfg,
+                       double a9_a8_max, double p_amb_pa, mdl_noz_res_t *r)
+{
+    mdl_nozzle_flow(in, a8_m2, cd, p_amb_pa, r);
+    mdl_nozzle_thrust(in, a8_m2, a9_a8_max, cfg, p_amb_pa, r);
+}
+
+/* flow capacity through the throat (choked or not); A9, P9, V9 and FG are
+ * left for mdl_nozzle_thrust (A9 = A8, P9 = ambient, zero thrust here) */
+void mdl_nozzle_flow(const mdl_station_t *in, double a8_m2, double cd, double p_amb_pa,
+                     mdl_noz_res_t *r)
+{
+    r->v9_mps = 0.0;
+    r->fg_n = 0.0;
+    r->a9_m2 = a8_m2;
+    r->p9_pa = p_amb_pa;
+    double g = mdl_gas_gamma(in->tt_k, in->far), rg = mdl_gas_r(in->far);
+    double npr = in->pt_pa / p_amb_pa;
+    double crit = pow(0.5 * (g + 1.0), g / (g - 1.0));
+    double a8e = cd * a8_m2;
+    double base = a8e * in->pt_pa / sqrt(rg * in->tt_k);
+    r->npr = npr;
+    if (npr >= crit) {
+        r->choked = true;
+        r->w_cap_kgps = base * sqrt(g) * pow(2.0 / (g + 1.0), (g + 1.0) / (2.0 * (g - 1.0)));
     } else {
         r->choked = false;
         double x = npr > 1.0 ? 1.0 / npr : 1.0;
@@ -99,8 +108,6 @@ void mdl_nozzle_flow(const mdl_station_t *in, double a8_m2, double cd, double a9
         double dn = fabs(npr - 1.0);
         s *= sqrt(dn / (dn + 1e-5));
         r->w_cap_kgps = base * s;
-        r->a9_m2 = a8_m2;
-        r->p9_pa = p_amb_pa;
     }
 }
 
