@@ -34,6 +34,7 @@ typedef struct {
     int own_row[MAX_IN]; /* >= 0: the input is this block's own torn output, r = (c - x)/s
                             depends on it through that row only, with d r / d u = -1 */
     int n_rows, rows[MAX_ROWS];
+    int n_own, own_x[MAX_IN], own_r[MAX_IN]; /* own outputs: unknown, row (sequential pass) */
 } block_t;
 
 enum { B_FAN = 0, B_DUCT, B_HPC, B_BURN, B_HPT, B_LPT, B_MIX, B_RH, B_NOZ, B_CTL, B_COUNT };
@@ -212,6 +213,11 @@ struct mdl_solver {
     long lazy_refactors;
     double xbest[NX];
     char rname[NX][24];
+    /* sequential passes: the nozzle thrust waits for the final iterate */
+    bool defer_thrust;
+    mdl_station_t noz_in;
+    mdl_noz_res_t noz;
+    double noz_a8_m2;
 };
 
 static const char *const xname_scalar[X_NSCALAR] = {"w2",     "n1",       "bpr",       "fan_rline",
@@ -534,11 +540,21 @@ static void blk_rh(mdl_engine_t *e, const double *x, double *r, mdl_engine_out_t
 
 static void blk_noz(mdl_engine_t *e, const double *x, double *r, mdl_engine_out_t *o)
 {
+    struct mdl_solver *s = e->solver;
     mdl_station_t in = xst(x, T_7);
     mdl_noz_res_t n;
-    mdl_nozzle_kernel(&in, x[X_A8], e->data.cd8, e->data.cfg, e->data.a9_a8_max, e->p_amb_pa, &n);
+    mdl_nozzle_flow(&in, x[X_A8], e->data.cd8, e->p_amb_pa, &n);
     r[R_NOZ_FLOW] = (n.w_cap_kgps - in.w_kgps) / e->size.st_des[MDL_ST_7].w_kgps;
     if (o) {
+        /* thrust (an output only): now, or once for the final iterate of a
+         * sequential Newton (mdl_solver_seq_finish) */
+        if (s->defer_thrust) {
+            s->noz_in = in;
+            s->noz = n;
+            s->noz_a8_m2 = x[X_A8];
+        } else {
+            mdl_nozzle_thrust(&in, x[X_A8], e->data.a9_a8_max, e->data.cfg, e->p_amb_pa, &n);
+        }
         o->st[MDL_ST_8] = in;
         o->fg_n = n.fg_n;
         o->a8_m2 = x[X_A8];
@@ -602,6 +618,8 @@ static void add_in(block_t *b, int j)
 
 static void add_out(block_t *b, int j, int row)
 {
+    b->own_x[b->n_own] = j;
+    b->own_r[b->n_own++] = row;
     b->own_row[b->n_in] = row;
     b->in[b->n_in++] = j;
 }
@@ -969,6 +987,11 @@ int mdl_solver_create(mdl_engine_t *e, char *err, size_t err_len)
         return -1;
     }
     e->solver = s;
+    if (mdl_cond_create(e) != 0) {
+        snprintf(err, err_len, "engine solver: condensed solver layout or memory failed");
+        mdl_solver_destroy(e);
+        return -1;
+    }
     return 0;
 }
 
@@ -978,6 +1001,7 @@ void mdl_solver_destroy(mdl_engine_t *e)
     if (!s) {
         return;
     }
+    mdl_cond_destroy(e);
     if (s->num) {
         t_arena = &s->arena;
         klu_free_numeric(&s->num, &s->common);
@@ -1023,6 +1047,114 @@ void mdl_solver_outputs(mdl_engine_t *e, const double *x, mdl_engine_out_t *out)
     for (int b = 0; b < B_COUNT; ++b) {
         s->blk[b].fn(e, x, r, out);
     }
+}
+
+/* ----- sequential (condensed) evaluation, used by mdl_engine_cond.c -----
+ * The blocks are evaluated in their (topological) order; after each block
+ * its own outputs (torn stations, component powers) are set to the values it
+ * computed, so every "computed minus torn" row is zero by construction and
+ * only the free rows remain.  A computed value outside the unknown's bounds
+ * is clipped and the clipped amount stays in its row (the iterate is then
+ * not a solution, as in the torn scheme). */
+bool mdl_solver_seq_pass(mdl_engine_t *e, double *x, double *r, int first, bool out)
+{
+    struct mdl_solver *s = e->solver;
+    mdl_engine_out_t *o = out ? s->eval_out : NULL;
+    bool clipped = false;
+    s->defer_thrust = true;
+    for (int b = first; b < B_COUNT; ++b) {
+        const block_t *bk = &s->blk[b];
+        bk->fn(e, x, r, o);
+        for (int m = 0; m < bk->n_own; ++m) {
+            int j = bk->own_x[m], row = bk->own_r[m];
+            double v = x[j] + r[row] * s->xs[j];
+            if (v >= s->lo[j] && v <= s->hi[j]) {
+                x[j] = v;
+                r[row] = 0.0;
+            } else { /* outside, or NaN (stays in its row) */
+                double c = v < s->lo[j] ? s->lo[j] : (v > s->hi[j] ? s->hi[j] : v);
+                x[j] = c;
+                r[row] = isfinite(v) ? (v - c) / s->xs[j] : v;
+                clipped = true;
+            }
+        }
+    }
+    s->defer_thrust = false;
+    return clipped;
+}
+
+void mdl_solver_seq_finish(mdl_engine_t *e)
+{
+    struct mdl_solver *s = e->solver;
+    if (s->eval_out) {
+        mdl_nozzle_thrust(&s->noz_in, s->noz_a8_m2, e->data.a9_a8_max, e->data.cfg, e->p_amb_pa,
+                          &s->noz);
+        s->eval_out->fg_n = s->noz.fg_n;
+        s->eval_out->a9_m2 = s->noz.a9_m2;
+    }
+}
+
+int mdl_solver_seq_layout(const mdl_engine_t *e, int *cols, int *rows, int *first, int nmax)
+{
+    const struct mdl_solver *s = e->solver;
+    bool own_x[NX] = {false}, own_r[NX] = {false};
+    for (int b = 0; b < B_COUNT; ++b) {
+        const block_t *bk = &s->blk[b];
+        for (int m = 0; m < bk->n_in; ++m) {
+            if (bk->own_row[m] >= 0) {
+                own_x[bk->in[m]] = true;
+                own_r[bk->own_row[m]] = true;
+            }
+        }
+    }
+    int nc = 0, nr = 0;
+    for (int j = 0; j < NX; ++j) {
+        if (!own_x[j]) {
+            if (nc >= nmax) {
+                return -1;
+            }
+            int fb = B_COUNT;
+            for (int b = B_COUNT - 1; b >= 0; --b) {
+                for (int m = 0; m < s->blk[b].n_in; ++m) {
+                    if (s->blk[b].in[m] == j) {
+                        fb = b;
+                    }
+                }
+            }
+            first[nc] = fb;
+            cols[nc++] = j;
+        }
+        if (!own_r[j]) {
+            if (nr >= nmax) {
+                return -1;
+            }
+            rows[nr++] = j;
+        }
+    }
+    return nc == nr ? nc : -1;
+}
+
+int mdl_solver_n_blocks(void)
+{
+    return B_COUNT;
+}
+
+void mdl_solver_bounds(mdl_engine_t *e, const double **xs, const double **lo, const double **hi,
+                       const double **maxstep)
+{
+    struct mdl_solver *s = e->solver;
+    const double *lob = e->trans.active ? s->lo_beta_trans : s->lo_beta_steady;
+    s->lo[X_BH] = lob[0];
+    s->lo[X_BL] = lob[1];
+    *xs = s->xs;
+    *lo = s->lo;
+    *hi = s->hi;
+    *maxstep = s->maxstep;
+}
+
+const char *mdl_solver_row_name(const mdl_engine_t *e, int row)
+{
+    return (row >= 0 && row < NX) ? e->solver->rname[row] : "?";
 }
 
 /* finite-difference Jacobian, block by block, in scaled columns */

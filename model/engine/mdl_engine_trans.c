@@ -2,11 +2,13 @@
  * Transient (state-space) mode of the engine model.
  *
  * States: N1, N2 (and the three metal temperatures when heat soakage is on),
- * plus the burner flame flag.  Each step solves the same 60 x 60 matching
- * problem as the steady state with the two shaft rows replaced by the
- * implicit-Euler spool equations (mdl_spool.c), on the Jacobian carried from
- * the previous step (Schubert/Broyden updates, finite-difference refresh only
- * when a Newton step contracts poorly), within a fixed iteration budget.
+ * plus the burner flame flag.  Each step solves the same matching problem as
+ * the steady state with the two shaft rows replaced by the implicit-Euler
+ * spool equations (mdl_spool.c): by default condensed to its 10 free unknowns
+ * (mdl_engine_cond.c), below 20 % N2 on the 60 x 60 torn system; either on a
+ * Jacobian carried from the previous step (Broyden updates, finite-difference
+ * refresh only when a Newton step contracts poorly), within a fixed
+ * iteration budget.
  * Zero allocations per step.  docs/engine.md, "Transient mode".
  */
 #include <math.h>
@@ -103,6 +105,10 @@ int mdl_engine_trans_init(mdl_engine_t *e, const mdl_engine_in_t *steady_in, dou
     t->refactor_rel = 0.01;
     t->broyden = true;
     t->predict = true;
+    t->condensed = true;
+    t->torn_hold_steps = 0; /* 10 / 35: more budget hits in the cycles (docs/engine.md) */
+    t->last_condensed = true;
+    t->torn_n2_rel = 0.2;
     t->dt_prev_s = dt_s;
     t->in = *tin;
     t->dt_s = dt_s;
@@ -119,7 +125,7 @@ int mdl_engine_trans_init(mdl_engine_t *e, const mdl_engine_in_t *steady_in, dou
     op_of(e, tin, &op);
     mdl_engine_set_boundary(e, &op);
     /* final initialisation point: Jacobian of the transient system */
-    if (mdl_solver_prepare(e, x) != 0) {
+    if (mdl_solver_prepare(e, x) != 0 || mdl_cond_prepare(e, x) != 0) {
         snprintf(st->message, sizeof st->message, "transient Jacobian singular at init");
         t->active = false;
         return -1;
@@ -139,8 +145,7 @@ static void soak_advance(mdl_engine_t *e, mdl_trans_out_t *out, double dt_s)
     mdl_trans_state_t *t = &e->trans;
     for (int k = 0; k < MDL_SOAK_N; ++k) {
         const mdl_station_t *g = soak_gas(&out->eng, k);
-        double tm = mdl_soak_update(e, k, t->t_metal_k[k], g, dt_s);
-        out->q_soak_w[k] = mdl_soak_heat_w(e, k, g);
+        double tm = mdl_soak_advance(e, k, g, dt_s, &out->q_soak_w[k]);
         out->dt_metal_k_per_s[k] = (tm - t->t_metal_k[k]) / dt_s;
         t->t_metal_k[k] = tm;
         out->t_metal_k[k] = tm;
@@ -172,6 +177,17 @@ static void flame_logic(mdl_engine_t *e, const mdl_trans_in_t *in, double wf_kgp
     }
 }
 
+/* the step's Newton: condensed (default) or on the 60-unknown torn system */
+static int newton(mdl_engine_t *e, double *x, int max_iter, bool cond, bool carry,
+                  mdl_solve_status_t *st)
+{
+    const mdl_trans_state_t *t = &e->trans;
+    if (cond) {
+        return mdl_cond_newton(e, x, max_iter, t->tol, carry, t->refresh_ratio, st);
+    }
+    return mdl_solver_newton_rt(e, x, max_iter, t->tol, carry, t->broyden, t->refresh_ratio, st);
+}
+
 /* one implicit-Euler step of dt_s with an iteration budget (inputs checked) */
 static int step_core(mdl_engine_t *e, const mdl_trans_in_t *in, double dt_s, int max_iter,
                      mdl_trans_out_t *out, mdl_solve_status_t *st)
@@ -193,11 +209,22 @@ static int step_core(mdl_engine_t *e, const mdl_trans_in_t *in, double dt_s, int
     }
     x[X_WF] = op.wf_kgps;
     x[X_A8] = op.a8_m2;
-    bool carry = mdl_solver_jac_stamp(e) == t->jac_stamp && fabs(dt_s / t->jac_dt_s - 1.0) < 0.01;
+    /* condensed Newton (mdl_engine_cond.c) above torn_n2_rel N2 (hysteresis
+     * 10 %); below it, the torn 60-unknown system, more robust where the gas
+     * path chain is strongly nonlinear (run-down and start below ~20 % N2:
+     * unchoked nozzle near NPR 1, bypass check valve).  Option: also for
+     * torn_hold_steps steps after a condensed budget hit.  A switch starts on
+     * a fresh Jacobian. */
+    double n2_sw = t->torn_n2_rel * (t->last_condensed ? 1.0 : 1.1); /* hysteresis */
+    bool cond = t->condensed && t->torn_hold == 0 && !(t->x[X_N2] < n2_sw);
+    bool carry =
+        cond ? mdl_cond_carry_ok(e, dt_s)
+             : mdl_solver_jac_stamp(e) == t->jac_stamp && fabs(dt_s / t->jac_dt_s - 1.0) < 0.01;
+    carry = carry && cond == t->last_condensed;
     /* the residual passes write the block outputs as they go: the last pass of a
      * converged solve is at the returned iterate, so no extra output pass */
     mdl_solver_set_eval_out(e, &out->eng);
-    int rc = mdl_solver_newton_rt(e, x, max_iter, t->tol, carry, t->broyden, t->refresh_ratio, st);
+    int rc = newton(e, x, max_iter, cond, carry, st);
     if (rc != 0 && !(st->max_resid < 1e-3) && pf != 0.0 && st->iterations < max_iter) {
         /* the extrapolation overshot: the rest of the budget from the last
          * state, fresh Jacobian */
@@ -205,8 +232,7 @@ static int step_core(mdl_engine_t *e, const mdl_trans_in_t *in, double dt_s, int
         memcpy(x, t->x, sizeof x);
         x[X_WF] = op.wf_kgps;
         x[X_A8] = op.a8_m2;
-        rc = mdl_solver_newton_rt(e, x, max_iter - st->iterations, t->tol, false, t->broyden,
-                                  t->refresh_ratio, &st2);
+        rc = newton(e, x, max_iter - st->iterations, cond, false, &st2);
         st2.iterations += st->iterations;
         st2.jac_refreshes += st->jac_refreshes;
         st2.passes += st->passes;
@@ -215,9 +241,11 @@ static int step_core(mdl_engine_t *e, const mdl_trans_in_t *in, double dt_s, int
     }
     mdl_solver_set_eval_out(e, NULL);
     bool finite = isfinite(st->max_resid) && st->max_resid < 1.0;
+    double z = 0.0; /* x * 0 is NaN for a NaN or infinite x, else zero */
     for (int i = 0; i < NX; ++i) {
-        finite = finite && isfinite(x[i]);
+        z += x[i] * 0.0;
     }
+    finite = finite && z == 0.0;
     if (!finite) {
         /* never propagate NaN or a wild iterate: hold the previous state,
          * rebuild the Jacobian next step */
@@ -226,12 +254,20 @@ static int step_core(mdl_engine_t *e, const mdl_trans_in_t *in, double dt_s, int
         x[X_A8] = op.a8_m2;
         t->stats.fallbacks++;
         t->jac_stamp--; /* force a refresh */
+        mdl_cond_invalidate(e);
         rc = -1;
     } else {
         t->jac_stamp = mdl_solver_jac_stamp(e);
     }
     if (st->jac_refreshes > 0) {
         t->jac_dt_s = dt_s;
+    }
+    t->last_condensed = cond;
+    t->stats.torn_steps += cond ? 0 : 1;
+    if (t->condensed && rc != 0) {
+        t->torn_hold = t->torn_hold_steps;
+    } else if (t->torn_hold > 0) {
+        t->torn_hold--;
     }
     t->stats.steps++;
     t->stats.iterations += st->iterations;
@@ -511,7 +547,7 @@ int mdl_engine_trans_init_windmill(mdl_engine_t *e, double alt_m, double mach, d
     t->n2_old_rel = t->x[X_N2];
     double x[NX];
     memcpy(x, t->x, sizeof x);
-    if (mdl_solver_prepare(e, x) != 0) {
+    if (mdl_solver_prepare(e, x) != 0 || mdl_cond_prepare(e, x) != 0) {
         snprintf(st->message, sizeof st->message, "transient Jacobian singular at windmill init");
         return -1;
     }

@@ -27,9 +27,62 @@ static double v_expand(const mdl_station_t *in, double p_pa)
     return dh > 0.0 ? sqrt(2.0 * dh) : 0.0;
 }
 
+/* exit area and pressure (the divergent section), jet velocity and gross
+ * thrust of a flow solution r (mdl_nozzle_flow) */
+void mdl_nozzle_thrust(const mdl_station_t *in, double a8_m2, double a9_a8_max, double cfg,
+                       double p_amb_pa, mdl_noz_res_t *r)
+{
+    r->a9_m2 = a8_m2;
+    r->p9_pa = p_amb_pa;
+    if (r->choked) {
+        double g = mdl_gas_gamma(in->tt_k, in->far);
+        double me = sqrt(2.0 / (g - 1.0) * (pow(r->npr, (g - 1.0) / g) - 1.0));
+        double ar = area_ratio(g, me);
+        if (ar <= a9_a8_max) {
+            r->a9_m2 = ar * a8_m2;
+        } else {
+            /* supersonic Mach for a9_a8_max: Newton from the ideal-expansion
+             * Mach me (above the root; A/A* is convex and increasing for
+             * M > 1, so the iterates fall monotonically onto it), with
+             * d(A/A*)/dM = A/A* (M^2 - 1) / (M (1 + (g - 1) M^2 / 2)) */
+            double m9 = me;
+            for (int i = 0; i < 30; ++i) {
+                double a = area_ratio(g, m9);
+                double q = 1.0 + 0.5 * (g - 1.0) * m9 * m9;
+                double da = a * (m9 * m9 - 1.0) / (m9 * q);
+                double dm = (a - a9_a8_max) / da;
+                m9 -= dm;
+                if (!(m9 > 1.0)) {
+                    m9 = 1.0 + 1e-9;
+                }
+                if (fabs(dm) < 1e-13 * m9) {
+                    break;
+                }
+            }
+            r->a9_m2 = a9_a8_max * a8_m2;
+            r->p9_pa = in->pt_pa * pow(1.0 + 0.5 * (g - 1.0) * m9 * m9, -g / (g - 1.0));
+        }
+    }
+    r->v9_mps = v_expand(in, r->p9_pa);
+    r->fg_n = cfg * (in->w_kgps * r->v9_mps + (r->p9_pa - p_amb_pa) * r->a9_m2);
+}
+
 void mdl_nozzle_kernel(const mdl_station_t *in, double a8_m2, double cd, double cfg,
                        double a9_a8_max, double p_amb_pa, mdl_noz_res_t *r)
 {
+    mdl_nozzle_flow(in, a8_m2, cd, p_amb_pa, r);
+    mdl_nozzle_thrust(in, a8_m2, a9_a8_max, cfg, p_amb_pa, r);
+}
+
+/* flow capacity through the throat (choked or not); A9, P9, V9 and FG are
+ * left for mdl_nozzle_thrust (A9 = A8, P9 = ambient, zero thrust here) */
+void mdl_nozzle_flow(const mdl_station_t *in, double a8_m2, double cd, double p_amb_pa,
+                     mdl_noz_res_t *r)
+{
+    r->v9_mps = 0.0;
+    r->fg_n = 0.0;
+    r->a9_m2 = a8_m2;
+    r->p9_pa = p_amb_pa;
     double g = mdl_gas_gamma(in->tt_k, in->far), rg = mdl_gas_r(in->far);
     double npr = in->pt_pa / p_amb_pa;
     double crit = pow(0.5 * (g + 1.0), g / (g - 1.0));
@@ -39,26 +92,6 @@ void mdl_nozzle_kernel(const mdl_station_t *in, double a8_m2, double cd, double 
     if (npr >= crit) {
         r->choked = true;
         r->w_cap_kgps = base * sqrt(g) * pow(2.0 / (g + 1.0), (g + 1.0) / (2.0 * (g - 1.0)));
-        double me = sqrt(2.0 / (g - 1.0) * (pow(npr, (g - 1.0) / g) - 1.0));
-        double ar = area_ratio(g, me);
-        if (ar <= a9_a8_max) {
-            r->a9_m2 = ar * a8_m2;
-            r->p9_pa = p_amb_pa;
-        } else {
-            /* supersonic Mach for a9_a8_max */
-            double lo = 1.0, hi = me;
-            for (int i = 0; i < 60; ++i) {
-                double mid = 0.5 * (lo + hi);
-                if (area_ratio(g, mid) < a9_a8_max) {
-                    lo = mid;
-                } else {
-                    hi = mid;
-                }
-            }
-            double m9 = 0.5 * (lo + hi);
-            r->a9_m2 = a9_a8_max * a8_m2;
-            r->p9_pa = in->pt_pa * pow(1.0 + 0.5 * (g - 1.0) * m9 * m9, -g / (g - 1.0));
-        }
     } else {
         r->choked = false;
         double x = npr > 1.0 ? 1.0 / npr : 1.0;
@@ -75,11 +108,7 @@ void mdl_nozzle_kernel(const mdl_station_t *in, double a8_m2, double cd, double 
         double dn = fabs(npr - 1.0);
         s *= sqrt(dn / (dn + 1e-5));
         r->w_cap_kgps = base * s;
-        r->a9_m2 = a8_m2;
-        r->p9_pa = p_amb_pa;
     }
-    r->v9_mps = v_expand(in, r->p9_pa);
-    r->fg_n = cfg * (in->w_kgps * r->v9_mps + (r->p9_pa - p_amb_pa) * r->a9_m2);
 }
 
 double mdl_afterbody_drag(const mdl_engine_data_t *d, double mach, double q_pa, double a9_m2)
