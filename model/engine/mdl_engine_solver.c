@@ -188,12 +188,6 @@ struct mdl_solver {
     klu_symbolic *sym;
     klu_numeric *num;
     klu_common common;
-    /* the factors extracted after each (re)factorisation for a plain CSC
-     * triangular solve (fewer instructions than klu_solve's packed format):
-     * L U = P (Rs \ A) Q, L unit lower, U upper with its diagonal udiag */
-    int lp[NX + 1], li[NX * NX], up[NX + 1], ui[NX * NX], pp[NX], qq[NX], pinv[NX];
-    double lx[NX * NX], ux[NX * NX], rsinv[NX], udinv[NX];
-    double rcond;       /* min |U_kk| / max |U_kk| of the last factorisation */
     bool force_repivot; /* next factorisation: klu_factor (tests) */
     /* the pattern by rows (Broyden update): entries rq[rp[i]..rp[i+1]) of
      * matrix row i, at CSC position rq and column rj; the first rx[i] of
@@ -1195,127 +1189,12 @@ static int jacobian(mdl_engine_t *e, double *x, const double *r0, int *passes_x1
 }
 
 /*
- * Linear algebra.  klu_factor (partial pivoting, AMD + BTF ordering from
- * klu_analyze) chooses the pivot order and the L/U patterns; its factors are
- * copied out (klu_extract, no allocation) into plain CSC arrays.  Later
- * factorisations reuse that pivot order and pattern (lu_refactor: the same
- * computation as klu_refactor, left-looking on the fixed pattern, with the
- * row scaling of the last klu_factor kept) and the solves are plain CSC
- * triangular sweeps: both cost fewer instructions than KLU's packed format.
- * L U = P (R \ A) Q with R = diag(rs) in pivot order; L unit lower, stored
- * without its diagonal; U upper without its diagonal, columns sorted, with
- * the inverse diagonal in udinv.
+ * Linear algebra (KLU).  klu_analyze once at init (AMD + BTF ordering);
+ * klu_factor (partial pivoting) chooses the pivot order, its memory from the
+ * solver's arena (no heap after init); later factorisations are
+ * klu_refactor on that pivot order (no allocation) with klu_rcond as the
+ * check; klu_solve for the Newton steps.
  */
-static int extract(struct mdl_solver *s)
-{
-    double rs[NX];
-    if (s->num->lnz > NX * NX || s->num->unz > NX * NX ||
-        !klu_extract(s->num, s->sym, s->lp, s->li, s->lx, s->up, s->ui, s->ux, NULL, NULL, NULL,
-                     s->pp, s->qq, rs, NULL, &s->common)) {
-        return -1;
-    }
-    int nl = 0, nu = 0;
-    for (int j = 0; j < NX; ++j) {
-        int l0 = s->lp[j], l1 = s->lp[j + 1], u0 = s->up[j], u1 = s->up[j + 1];
-        s->lp[j] = nl;
-        s->up[j] = nu;
-        for (int q = l0; q < l1; ++q) {
-            if (s->li[q] != j) {
-                s->li[nl] = s->li[q];
-                s->lx[nl++] = s->lx[q];
-            }
-        }
-        for (int q = u0; q < u1; ++q) {
-            if (s->ui[q] != j) {
-                /* insertion into the sorted column */
-                int m = nu++;
-                while (m > s->up[j] && s->ui[m - 1] > s->ui[q]) {
-                    s->ui[m] = s->ui[m - 1];
-                    --m;
-                }
-                s->ui[m] = s->ui[q];
-            }
-        }
-    }
-    s->lp[NX] = nl;
-    s->up[NX] = nu;
-    for (int k = 0; k < NX; ++k) {
-        s->pinv[s->pp[k]] = k;
-        s->rsinv[k] = rs[k] > 0.0 ? 1.0 / rs[k] : 1.0;
-    }
-    return 0;
-}
-
-/* numeric LU of the current matrix with the stored pivot order and pattern;
- * -1 if a pivot is zero or the factorisation is ill-conditioned */
-static int lu_refactor(struct mdl_solver *s)
-{
-    double x[NX];
-    double dmin = INFINITY, dmax = 0.0;
-    for (int k = 0; k < NX; ++k) {
-        int u0 = s->up[k], u1 = s->up[k + 1], l0 = s->lp[k], l1 = s->lp[k + 1];
-        for (int q = u0; q < u1; ++q) {
-            x[s->ui[q]] = 0.0;
-        }
-        for (int q = l0; q < l1; ++q) {
-            x[s->li[q]] = 0.0;
-        }
-        x[k] = 0.0;
-        int c = s->qq[k];
-        for (int q = s->ap[c]; q < s->ap[c + 1]; ++q) {
-            int i = s->pinv[s->ai[q]];
-            x[i] = s->ax[q] * s->rsinv[i];
-        }
-        for (int q = u0; q < u1; ++q) {
-            int j = s->ui[q];
-            double u = x[j];
-            s->ux[q] = u;
-            for (int p = s->lp[j]; p < s->lp[j + 1]; ++p) {
-                x[s->li[p]] -= s->lx[p] * u;
-            }
-        }
-        double d = fabs(x[k]);
-        if (!(d > 0.0) || !isfinite(d)) {
-            s->rcond = 0.0;
-            return -1;
-        }
-        dmin = d < dmin ? d : dmin;
-        dmax = d > dmax ? d : dmax;
-        double inv = 1.0 / x[k];
-        s->udinv[k] = inv;
-        for (int q = l0; q < l1; ++q) {
-            s->lx[q] = x[s->li[q]] * inv;
-        }
-    }
-    s->rcond = dmin / dmax;
-    return s->rcond < 1e-16 ? -1 : 0;
-}
-
-/* solve A x = b in place (b in matrix-row order, x in column order) */
-static void lu_solve(const struct mdl_solver *s, double *b)
-{
-    double y[NX];
-    for (int k = 0; k < NX; ++k) {
-        y[k] = b[s->pp[k]] * s->rsinv[k];
-    }
-    for (int j = 0; j < NX; ++j) {
-        double yj = y[j];
-        for (int q = s->lp[j]; q < s->lp[j + 1]; ++q) {
-            y[s->li[q]] -= s->lx[q] * yj;
-        }
-    }
-    for (int j = NX - 1; j >= 0; --j) {
-        double yj = y[j] * s->udinv[j];
-        y[j] = yj;
-        for (int q = s->up[j]; q < s->up[j + 1]; ++q) {
-            y[s->ui[q]] -= s->ux[q] * yj;
-        }
-    }
-    for (int k = 0; k < NX; ++k) {
-        b[s->qq[k]] = y[k];
-    }
-}
-
 /* fresh pivot order: klu_factor, its memory from the solver's arena */
 static int factor_fresh(struct mdl_solver *s)
 {
@@ -1327,13 +1206,7 @@ static int factor_fresh(struct mdl_solver *s)
     s->num = klu_factor(s->ap, s->ai, s->ax, s->sym, &s->common);
     t_arena = NULL;
     s->factor_count++;
-    if (!s->num) {
-        return -1;
-    }
-    if (extract(s) != 0) {
-        return -1;
-    }
-    return lu_refactor(s);
+    return s->num ? 0 : -1;
 }
 
 static int factor(mdl_engine_t *e)
@@ -1346,7 +1219,8 @@ static int factor(mdl_engine_t *e)
     }
     if (s->num && !s->force_repivot) {
         s->refactor_count++;
-        if (lu_refactor(s) == 0) {
+        if (klu_refactor(s->ap, s->ai, s->ax, s->sym, s->num, &s->common) &&
+            klu_rcond(s->sym, s->num, &s->common) && s->common.rcond >= 1e-16) {
             return 0;
         }
     }
@@ -1493,7 +1367,7 @@ static int newton_core(mdl_engine_t *e, double *x, int max_iter, double tol, boo
         for (int i = 0; i < NX; ++i) {
             s->dx[s->perm[i]] = -s->r[i];
         }
-        lu_solve(s, s->dx);
+        klu_solve(s->sym, s->num, NX, 1, s->dx, &s->common);
         /* step limit and bounds */
         double alpha = 1.0;
         for (int i = 0; i < NX; ++i) {
