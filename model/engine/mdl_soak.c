@@ -38,10 +38,14 @@ void mdl_soak_apply(mdl_station_t *s, double q_w)
     if (s->w_kgps <= 1e-9) {
         return;
     }
+    /* the heat taken out is a small enthalpy change (|dT| of a few K): the
+     * exit temperature from the mean specific heat over the change, cp at the
+     * midpoint of a first estimate (error third order in dT: ~1e-5 K for
+     * dT = 10 K) instead of a Newton inversion of h(T); q = 0 gives T exactly */
     double dh = q_w / s->w_kgps;
-    double h = mdl_gas_h(s->tt_k, s->far) - dh;
-    /* first guess one Newton step ahead: T - dh / cp(T) */
-    s->tt_k = mdl_gas_t_from_h(h, s->far, s->tt_k - dh / mdl_gas_cp(s->tt_k, s->far));
+    double t0 = s->tt_k;
+    double t1 = t0 - dh / mdl_gas_cp(t0, s->far);
+    s->tt_k = t0 - dh / mdl_gas_cp(0.5 * (t0 + t1), s->far);
 }
 
 double mdl_soak_advance(const mdl_engine_t *e, int k, const mdl_station_t *g, double dt_s,
