@@ -13,9 +13,9 @@
  * ("good") rank-one update after every accepted iteration and refreshed by
  * finite differences column by column, each column re-evaluating only the
  * blocks from the first one that reads the perturbed unknown (A8: the nozzle
- * only).  LU with partial pivoting of the dense 10 x 10 after every change
- * (~330 multiply-adds).  Everything lives in one block allocated at init:
- * no allocation per step.  docs/engine.md, "Real-time solver".
+ * only); at a refresh the inverse comes from LAPACK's dgetrf + dgetri
+ * (partial pivoting), between refreshes it is updated in place.  Everything lives in one block
+ * allocated at init: no allocation per step.  docs/engine.md, "Real-time solver".
  */
 #include <math.h>
 #include <stdio.h>
@@ -32,7 +32,8 @@ struct mdl_cond {
     double jac[NC * NC]; /* d r_row[i] / d (x_col[j] / xs) , row major */
     double lu[NC * NC];
     int piv[NC];
-    double inv[NC][NC]; /* the carried inverse, row major (Broyden updates act on it) */
+    double work[NC * NC]; /* dgetri workspace */
+    double inv[NC][NC];   /* the carried inverse, row major (Broyden updates act on it) */
     bool valid;
     double dt_s; /* step size of the last refresh */
     double r[NX], rt[NX], rj[NX], xt[NX], xj[NX], xbest[NX];
@@ -70,72 +71,6 @@ void mdl_cond_invalidate(mdl_engine_t *e)
     e->cond->valid = false;
 }
 
-/* dense LU with partial pivoting; -1 if singular */
-static int lu_factor(struct mdl_cond *c)
-{
-    double *a = c->lu;
-    memcpy(a, c->jac, sizeof c->jac);
-    double dmax = 0.0, dmin = INFINITY;
-    for (int k = 0; k < NC; ++k) {
-        int p = k;
-        double amax = fabs(a[k * NC + k]);
-        for (int i = k + 1; i < NC; ++i) {
-            double v = fabs(a[i * NC + k]);
-            if (v > amax) {
-                amax = v;
-                p = i;
-            }
-        }
-        if (!(amax > 0.0) || !isfinite(amax)) {
-            return -1;
-        }
-        c->piv[k] = p;
-        if (p != k) {
-            for (int j = 0; j < NC; ++j) {
-                double t = a[k * NC + j];
-                a[k * NC + j] = a[p * NC + j];
-                a[p * NC + j] = t;
-            }
-        }
-        double inv = 1.0 / a[k * NC + k];
-        for (int i = k + 1; i < NC; ++i) {
-            double l = a[i * NC + k] * inv;
-            a[i * NC + k] = l;
-            if (l != 0.0) {
-                for (int j = k + 1; j < NC; ++j) {
-                    a[i * NC + j] -= l * a[k * NC + j];
-                }
-            }
-        }
-        dmax = amax > dmax ? amax : dmax;
-        dmin = amax < dmin ? amax : dmin;
-    }
-    return dmin / dmax < 1e-14 ? -1 : 0;
-}
-
-static void lu_solve(const struct mdl_cond *c, double *b)
-{
-    const double *a = c->lu;
-    for (int k = 0; k < NC; ++k) { /* the interchanges (whole rows in lu_factor) first */
-        int p = c->piv[k];
-        double t = b[k];
-        b[k] = b[p];
-        b[p] = t;
-    }
-    for (int k = 0; k < NC; ++k) {
-        for (int i = k + 1; i < NC; ++i) {
-            b[i] -= a[i * NC + k] * b[k];
-        }
-    }
-    for (int k = NC - 1; k >= 0; --k) {
-        double v = b[k];
-        for (int j = k + 1; j < NC; ++j) {
-            v -= a[k * NC + j] * b[j];
-        }
-        b[k] = v / a[k * NC + k];
-    }
-}
-
 /* finite differences by columns: the blocks from the first reader of the
  * perturbed unknown on (x and r from a full pass at x); pass equivalents x100 */
 static int jacobian(mdl_engine_t *e, const double *x, const double *r, const double *xs,
@@ -161,18 +96,48 @@ static int jacobian(mdl_engine_t *e, const double *x, const double *r, const dou
     return work * 100 / nb;
 }
 
-/* inverse of the refreshed Jacobian from its LU */
+/* LAPACK (Debian liblapack3, reference implementation; Fortran calling
+ * convention, no character arguments): LU with partial pivoting and the
+ * inverse from it */
+extern void dgetrf_(const int *m, const int *n, double *a, const int *lda, int *ipiv, int *info);
+extern void dgetri_(const int *n, double *a, const int *lda, const int *ipiv, double *work,
+                    const int *lwork, int *info);
+
+/* inverse of the refreshed Jacobian (LAPACK dgetrf + dgetri, column-major
+ * copy); -1 if singular or ill-conditioned (pivot ratio below 1e-14) */
 static int invert(struct mdl_cond *c)
 {
-    if (lu_factor(c) != 0) {
+    const int n = NC, lwork = NC * NC;
+    int info = 0;
+    double *a = c->lu;
+    for (int i = 0; i < NC; ++i) {
+        for (int j = 0; j < NC; ++j) {
+            a[j * NC + i] = c->jac[i * NC + j];
+        }
+    }
+    dgetrf_(&n, &n, a, &n, c->piv, &info);
+    if (info != 0) {
         return -1;
     }
-    for (int j = 0; j < NC; ++j) {
-        double b[NC] = {0.0};
-        b[j] = 1.0;
-        lu_solve(c, b);
-        for (int i = 0; i < NC; ++i) {
-            c->inv[i][j] = b[i];
+    double dmax = 0.0, dmin = INFINITY;
+    for (int k = 0; k < NC; ++k) {
+        double d = fabs(a[k * NC + k]);
+        if (!isfinite(d)) {
+            return -1;
+        }
+        dmax = d > dmax ? d : dmax;
+        dmin = d < dmin ? d : dmin;
+    }
+    if (!(dmin / dmax >= 1e-14)) {
+        return -1;
+    }
+    dgetri_(&n, a, &n, c->piv, c->work, &lwork, &info);
+    if (info != 0) {
+        return -1;
+    }
+    for (int i = 0; i < NC; ++i) {
+        for (int j = 0; j < NC; ++j) {
+            c->inv[i][j] = a[j * NC + i];
         }
     }
     return 0;

@@ -256,8 +256,9 @@ int main(int argc, char **argv)
            "peak %zu of %zu bytes. Broyden updates: %s.\n",
            nf, nr, peak, size, g_e.trans.broyden ? "on" : "off");
     if (g_e.trans.condensed) {
-        printf("\nNewton scheme: condensed (10 free unknowns, dense inverse with Broyden updates, "
-               "no KLU); the torn 60-unknown system (KLU) below %.0f %% N2.\n",
+        printf("\nNewton scheme: condensed (10 free unknowns, dense inverse from LAPACK at a "
+               "refresh, Broyden updates between); the torn 60-unknown system (KLU) below %.0f "
+               "%% N2.\n",
                100.0 * g_e.trans.torn_n2_rel);
     } else {
         printf("\nNewton scheme: torn 60-unknown system (KLU) for every step.\n");
