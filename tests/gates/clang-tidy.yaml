@@ -12,7 +12,9 @@
 #    duplicate them.  Parse errors are still reported.
 # Names (readability-identifier-naming): lower_case functions, variables,
 # parameters, members and tags; typedefs lower_case with the _t suffix;
-# enum constants and macros UPPER_CASE (see docs/contributing.md).
+# enum constants and macros UPPER_CASE (see docs/contributing.md).  External names we
+# do not choose are exempt: glibc's __libc_* and the Fortran LAPACK entry points
+# dgetrf_ / dgetri_ declared in model/engine/mdl_engine_cond.c.
 Checks: >-
   -*,
   bugprone-*,
@@ -37,4 +39,4 @@ CheckOptions:
   - { key: readability-identifier-naming.EnumConstantCase,    value: UPPER_CASE }
   - { key: readability-identifier-naming.MacroDefinitionCase, value: UPPER_CASE }
   - { key: readability-identifier-naming.MacroDefinitionIgnoredRegexp, value: '^_[A-Z0-9_]+_SOURCE$' }
-  - { key: readability-identifier-naming.FunctionIgnoredRegexp, value: '^__libc_[a-z_]+$' }
+  - { key: readability-identifier-naming.FunctionIgnoredRegexp, value: '^(__libc_[a-z_]+|dget(rf|ri)_)$' }
