@@ -30,7 +30,8 @@ static mdl_engine_t g_e;
 
 static void usage(void)
 {
-    fprintf(stderr, "usage: pssm_transient [-e ENGINE.cfg] [--hz HZ] [--mach M] fig6 -o OUTDIR\n");
+    fprintf(stderr, "usage: pssm_transient [-e ENGINE.cfg] [--hz HZ] [--mach M] fig6|fig9 -o "
+                    "OUTDIR\n");
 }
 
 typedef struct {
@@ -217,6 +218,158 @@ static int fig6(const char *dir, double hz, double mach)
     return 0;
 }
 
+/* Fig. 9 (consistency, REFERENCE.md): sea level static, the steady-state
+ * mode as reference.  PLA: max dry, slam deceleration to idle at 2 s, slam
+ * acceleration to max dry at 30 s, slow deceleration (PLA ramp over 20 s)
+ * from 60 s, idle to 110 s.  The stand-in DECU takes the steady-state
+ * handles of the PLA (a second engine instance in steady-state mode) as
+ * targets, the fuel through the WF/P3 acceleration (1.3x) and deceleration
+ * (0.6x) limits; run with heat soakage on (data file) and off. */
+static double fig9_pla(double t)
+{
+    const mdl_sched_t *s = &g_d.sched;
+    if (t < 2.0) {
+        return s->pla_max_dry_deg;
+    }
+    if (t < 30.0) {
+        return s->pla_idle_deg;
+    }
+    if (t < 60.0) {
+        return s->pla_max_dry_deg;
+    }
+    if (t < 80.0) {
+        return s->pla_max_dry_deg + (t - 60.0) / 20.0 * (s->pla_idle_deg - s->pla_max_dry_deg);
+    }
+    return s->pla_idle_deg;
+}
+
+#define FIG9_T_END 110.0
+
+static int fig9_run(mdl_engine_t *ss, bool soak, double hz, double *n2, double *fn, double *n2s,
+                    double *fns, double *pla, long n_max, long *hits)
+{
+    const double dt = 1.0 / hz;
+    mdl_engine_in_t in;
+    mdl_engine_out_t idle, dry, so;
+    mdl_solve_status_t st;
+    mdl_engine_in_pla(&in, 0.0, 0.0, g_d.sched.pla_idle_deg, 80000.0);
+    if (mdl_engine_solve_steady(ss, &in, false, &idle, &st) != 0) {
+        fprintf(stderr, "pssm_transient: idle: %s\n", st.message);
+        return -1;
+    }
+    mdl_engine_in_pla(&in, 0.0, 0.0, g_d.sched.pla_max_dry_deg, 80000.0);
+    if (mdl_engine_solve_steady(ss, &in, false, &dry, &st) != 0) {
+        fprintf(stderr, "pssm_transient: max dry: %s\n", st.message);
+        return -1;
+    }
+    g_e.data.soak_on = soak;
+    mdl_trans_in_t ti;
+    mdl_trans_out_t to;
+    if (mdl_engine_trans_init(&g_e, &in, dt, &ti, &to, &st) != 0) {
+        fprintf(stderr, "pssm_transient: transient init: %s\n", st.message);
+        return -1;
+    }
+    long n = 0;
+    *hits = 0;
+    for (long k = 1; (double)k * dt <= FIG9_T_END + 1e-9 && n < n_max; ++k, ++n) {
+        double t = (double)k * dt;
+        in.pla_deg = fig9_pla(t);
+        if (mdl_engine_solve_steady(ss, &in, true, &so, &st) != 0) {
+            fprintf(stderr, "pssm_transient: steady PLA %.1f: %s\n", in.pla_deg, st.message);
+            return -1;
+        }
+        double f = (to.eng.n2_pct - idle.n2_pct) / (dry.n2_pct - idle.n2_pct);
+        f = f < 0.0 ? 0.0 : (f > 1.0 ? 1.0 : f);
+        double r =
+            idle.wf_kgps / idle.p3_pa + f * (dry.wf_kgps / dry.p3_pa - idle.wf_kgps / idle.p3_pa);
+        double hi = 1.3 * r * to.eng.p3_pa, lo = 0.6 * r * to.eng.p3_pa;
+        double wf = so.wf_kgps;
+        ti.wf_kgps = wf > hi ? hi : (wf < lo ? lo : wf);
+        ti.vigv_deg = so.vigv_deg;
+        ti.a8_m2 = so.a8_m2;
+        int rc = mdl_engine_trans_step(&g_e, &ti, dt, &to, &st);
+        if (rc < 0) {
+            fprintf(stderr, "pssm_transient: t = %.3f s: %s\n", t, st.message);
+            return -1;
+        }
+        *hits += rc != 0;
+        n2[n] = to.eng.n2_pct;
+        fn[n] = to.eng.fn_n;
+        n2s[n] = so.n2_pct;
+        fns[n] = so.fn_n;
+        pla[n] = in.pla_deg;
+    }
+    return (int)n;
+}
+
+static int fig9(const char *dir, double hz)
+{
+    static mdl_engine_t ss; /* the steady-state mode, reference and DECU stand-in */
+    char err[512];
+    if (mdl_engine_init(&ss, &g_d, err, sizeof err) != 0) {
+        fprintf(stderr, "pssm_transient: %s\n", err);
+        return 1;
+    }
+    enum { NMAX = 120000 };
+    static double n2[2][NMAX], fn[2][NMAX], n2s[NMAX], fns[NMAX], pla[NMAX];
+    long hits[2] = {0, 0};
+    bool soak_data = g_d.soak_on;
+    int n_on = fig9_run(&ss, soak_data, hz, n2[0], fn[0], n2s, fns, pla, NMAX, &hits[0]);
+    int n_off =
+        n_on > 0 ? fig9_run(&ss, false, hz, n2[1], fn[1], n2s, fns, pla, NMAX, &hits[1]) : -1;
+    g_e.data.soak_on = soak_data;
+    mdl_engine_free(&ss);
+    if (n_on <= 0 || n_off != n_on) {
+        return 1;
+    }
+    char path[1200];
+    mkdir(dir, 0775);
+    snprintf(path, sizeof path, "%s/fig9.csv", dir);
+    FILE *csv = fopen(path, "w");
+    if (!csv) {
+        fprintf(stderr, "pssm_transient: %s: cannot write\n", path);
+        return 1;
+    }
+    fprintf(csv, "t_s,pla_deg,n2_soak_pct,fn_soak_kn,n2_nosoak_pct,fn_nosoak_kn,n2_steady_pct,"
+                 "fn_steady_kn\n");
+    for (int k = 0; k < n_on; ++k) {
+        fprintf(csv, "%.4f,%.2f,%.3f,%.4f,%.3f,%.4f,%.3f,%.4f\n", (k + 1) / hz, pla[k], n2[0][k],
+                fn[0][k] / 1e3, n2[1][k], fn[1][k] / 1e3, n2s[k], fns[k] / 1e3);
+    }
+    fclose(csv);
+    printf("fig9: SLS %g Hz, %d steps per run; budget hits: soakage %s %ld, off %ld\n", hz, n_on,
+           soak_data ? "on" : "(data: off)", hits[0], hits[1]);
+    snprintf(path, sizeof path, "%s/fig9.gp", dir);
+    FILE *gp = fopen(path, "w");
+    if (!gp) {
+        fprintf(stderr, "pssm_transient: %s: cannot write\n", path);
+        return 1;
+    }
+    fprintf(gp,
+            "set terminal pngcairo size 1200,700\nset output '%s/fig9.png'\nset datafile "
+            "separator ','\n"
+            "set title 'PSSM %s consistency, SLS ISA, %g Hz: slam decel, slam accel, slow decel "
+            "(idle - max dry); transient vs steady-state mode'\n"
+            "set xlabel 'time (s)'\nset ylabel 'net thrust (kN)'\nset y2label 'N2 (%%)'\n"
+            "set ytics nomirror\nset y2tics\nset grid\nset key center right\n"
+            "plot '%s/fig9.csv' every ::1 using 1:8 with lines lw 3 lc rgb '#bbbbbb' title "
+            "'FN steady-state mode', "
+            "'' every ::1 using 1:4 with lines lw 2 title 'FN transient, soakage on', "
+            "'' every ::1 using 1:6 with lines lw 1 dt 2 title 'FN transient, soakage off', "
+            "'' every ::1 using 1:3 axes x1y2 with lines lw 1 title 'N2 transient (soakage on)', "
+            "'' every ::1 using 1:7 axes x1y2 with lines lw 2 dt 3 lc rgb '#8b4513' title 'N2 steady-state mode'\n",
+            dir, g_d.name, hz, dir);
+    fclose(gp);
+    char cmd[1400];
+    snprintf(cmd, sizeof cmd, "gnuplot '%s/fig9.gp'", dir);
+    int rc = system(cmd);
+    if (rc != 0) {
+        fprintf(stderr, "pssm_transient: gnuplot failed (%d)\n", rc);
+        return 1;
+    }
+    return 0;
+}
+
 int main(int argc, char **argv)
 {
     const char *eng = "data/engines/ej200_class.cfg", *out = NULL, *cmd = NULL;
@@ -247,7 +400,7 @@ int main(int argc, char **argv)
             return 2;
         }
     }
-    if (!cmd || strcmp(cmd, "fig6") != 0 || !out) {
+    if (!cmd || (strcmp(cmd, "fig6") != 0 && strcmp(cmd, "fig9") != 0) || !out) {
         usage();
         return 2;
     }
@@ -260,7 +413,7 @@ int main(int argc, char **argv)
         fprintf(stderr, "pssm_transient: %s\n", err);
         return 1;
     }
-    int rc = fig6(out, hz, mach);
+    int rc = strcmp(cmd, "fig6") == 0 ? fig6(out, hz, mach) : fig9(out, hz);
     mdl_engine_free(&g_e);
     return rc;
 }

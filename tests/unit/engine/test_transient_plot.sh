@@ -6,7 +6,8 @@
 # within 10 s, idle 20-60 s after the start with TGT below 950 K, idle held,
 # slam reaches 90 % of its thrust in 1.5-5 s with N2 monotonic, the shut-down
 # from max reheat extinguishes the burner and the spools run down towards
-# rest; more than 99 % of the steps converged.
+# rest; more than 99 % of the steps converged.  Then the Fig. 9 consistency run
+# (fig9.csv/png) with checks against the steady-state mode.
 set -eu
 ROOT=${PSSM_ROOT:-$(pwd)}
 BUILD=${PSSM_BUILD:-$ROOT/build}
@@ -60,4 +61,42 @@ print("fig6 ok: light-off %.2f s, idle %.1f s after start, start TGT %.0f K, t90
       % (t_lit, t_idle - T_START, max(r["tgt_k"] for r in start), t90 - T_SLAM, top["fn_kn"],
          end["n2_pct"], 100 * conv, len(rows)))
 PY
-echo "transient plot ok ($OUT/fig6.png)"
+# Fig. 9 consistency: slam decel, slam accel, slow decel against the steady-state mode,
+# heat soakage on and off
+"$B" fig9 -o "$OUT" > "$OUT/fig9.log"
+cat "$OUT/fig9.log"
+[ -s "$OUT/fig9.png" ] || { echo "missing fig9.png"; exit 1; }
+/usr/bin/python3 - "$OUT/fig9.csv" <<'PY'
+import csv, sys
+rows = [{k: float(v) for k, v in r.items()} for r in csv.DictReader(open(sys.argv[1]))]
+def at(t):
+    return min(rows, key=lambda r: abs(r["t_s"] - t))
+rel = lambda a, b: abs(a - b) / abs(b)
+# held long enough, the transient is on the steady-state answer (max dry, soakage on and off)
+top = at(59.9)
+assert rel(top["fn_soak_kn"], top["fn_steady_kn"]) < 1e-3, top
+assert rel(top["n2_soak_pct"], top["n2_steady_pct"]) < 5e-4, top
+assert rel(at(40.0)["fn_nosoak_kn"], at(40.0)["fn_steady_kn"]) < 2e-3, at(40.0)
+for t in (29.9, 109.9):  # idle: soakage off settled; on within 1 % N2 and 0.1 kN
+    r = at(t)
+    assert rel(r["n2_nosoak_pct"], r["n2_steady_pct"]) < 5e-3, r
+    assert rel(r["n2_soak_pct"], r["n2_steady_pct"]) < 1e-2, r
+    assert abs(r["fn_soak_kn"] - r["fn_steady_kn"]) < 0.1, r
+# slam acceleration: with soakage the final approach is slow (the metal takes heat),
+# the deficit shrinking monotonically; without it the engine is there within 10 s
+d = [at(t)["fn_steady_kn"] - at(t)["fn_soak_kn"] for t in range(34, 60)]
+assert d[0] > 0.03 * at(34.0)["fn_steady_kn"], d[0]
+assert all(b <= a + 0.01 for a, b in zip(d, d[1:])), d
+assert d[-1] < 0.002 * at(59.0)["fn_steady_kn"], d[-1]
+assert d[0] > (at(34.0)["fn_steady_kn"] - at(34.0)["fn_nosoak_kn"]) + 0.02 * at(34.0)["fn_steady_kn"]
+# slam deceleration: the hot metal gives its heat back, thrust and N2 stay higher
+r = at(6.0)
+assert r["fn_soak_kn"] > r["fn_nosoak_kn"] and r["n2_soak_pct"] > r["n2_nosoak_pct"], r
+# slow deceleration: close to the steady line all the way (within 3 kN)
+assert all(abs(at(t)["fn_nosoak_kn"] - at(t)["fn_steady_kn"]) < 3.0 for t in range(61, 80)), "slow decel"
+print("fig9 ok: slam accel deficit with soakage %.1f %% at 4 s, %.2f %% at 29 s; max dry "
+      "settled within %.3f %%" % (100 * d[0] / at(34.0)["fn_steady_kn"],
+      100 * d[-1] / at(59.0)["fn_steady_kn"],
+      100 * rel(top["fn_soak_kn"], top["fn_steady_kn"])))
+PY
+echo "transient plot ok ($OUT/fig6.png, $OUT/fig9.png)"
