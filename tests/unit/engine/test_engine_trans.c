@@ -304,6 +304,36 @@ static void test_no_alloc_per_step(void **state)
 #endif
 }
 
+/* the final initialisation point precomputes the Jacobian: the first step
+ * after init (held inputs, and a small throttle movement) makes no
+ * finite-difference refresh and converges in at most 2 iterations, from a
+ * fuelled steady point and from the steady windmill */
+static void test_first_step_cheap(void **state)
+{
+    (void)state;
+    mdl_engine_in_t in;
+    mdl_trans_in_t ti;
+    mdl_trans_out_t to;
+    mdl_solve_status_t st;
+    mdl_engine_in_pla(&in, 5000.0, 0.8, 50.0, 80000.0);
+    for (int c = 0; c < 3; ++c) {
+        if (c < 2) {
+            assert_int_equal(mdl_engine_trans_init(&g_eng, &in, 1.0 / 70, &ti, &to, &st), 0);
+            ti.wf_kgps *= c == 0 ? 1.0 : 1.01;
+        } else {
+            assert_int_equal(
+                mdl_engine_trans_init_windmill(&g_eng, 6000.0, 0.8, 0.0, 1.0 / 70, &ti, &to, &st),
+                0);
+        }
+        assert_int_equal(mdl_engine_trans_step(&g_eng, &ti, 1.0 / 70, &to, &st), 0);
+        print_message("first step (%s): %d iterations, %d refreshes, residual %.1e\n",
+                      c == 0 ? "held, 5 km M0.8" : (c == 1 ? "fuel +1 %" : "windmill 6 km M0.8"),
+                      st.iterations, st.jac_refreshes, st.max_resid);
+        assert_int_equal(st.jac_refreshes, 0);
+        assert_true(st.iterations <= 2);
+    }
+}
+
 /* xorshift64* */
 static double urand(uint64_t *s)
 {
@@ -756,6 +786,7 @@ int main(void)
         cmocka_unit_test(test_slam_idle_max_reheat),
         cmocka_unit_test(test_soakage),
         cmocka_unit_test(test_no_alloc_per_step),
+        cmocka_unit_test(test_first_step_cheap),
         cmocka_unit_test(test_random_sequences),
         cmocka_unit_test(test_flameout_relight),
         cmocka_unit_test(test_lean_extinction),
