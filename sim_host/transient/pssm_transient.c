@@ -34,6 +34,32 @@ static void usage(void)
                     "OUTDIR\n");
 }
 
+/* OUTDIR/name opened for writing (OUTDIR made if missing); NULL with a message */
+static FILE *out_open(const char *dir, const char *name)
+{
+    char path[1200];
+    mkdir(dir, 0775);
+    snprintf(path, sizeof path, "%s/%s", dir, name);
+    FILE *f = fopen(path, "w");
+    if (!f) {
+        fprintf(stderr, "pssm_transient: %s: cannot write\n", path);
+    }
+    return f;
+}
+
+/* gnuplot OUTDIR/name; 0 ok */
+static int run_gnuplot(const char *dir, const char *name)
+{
+    char cmd[1400];
+    snprintf(cmd, sizeof cmd, "gnuplot '%s/%s'", dir, name);
+    int rc = system(cmd);
+    if (rc != 0) {
+        fprintf(stderr, "pssm_transient: gnuplot failed (%d)\n", rc);
+        return 1;
+    }
+    return 0;
+}
+
 typedef struct {
     mdl_engine_out_t idle, dry, rh;
 } pts_t;
@@ -111,12 +137,8 @@ static int fig6(const char *dir, double hz, double mach)
     sim_start_sched_t ss;
     sim_start_sched_init(&ss, p.idle.wf_kgps, p.idle.n2_pct);
     double n2_windmill = to.eng.n2_pct, t_lit = -1.0, t_idle = -1.0, tgt_start = 0.0;
-    char path[1200];
-    mkdir(dir, 0775);
-    snprintf(path, sizeof path, "%s/fig6.csv", dir);
-    FILE *csv = fopen(path, "w");
+    FILE *csv = out_open(dir, "fig6.csv");
     if (!csv) {
-        fprintf(stderr, "pssm_transient: %s: cannot write\n", path);
         return 1;
     }
     fprintf(csv, "t_s,n1_pct,n2_pct,fn_kn,wf_kgps,wfr_kgps,a8_m2,tbt_k,hpc_sm_pct,flame,iter,"
@@ -188,10 +210,8 @@ static int fig6(const char *dir, double hz, double mach)
                "below the low-speed map extension (docs/engine.md), run ends\n",
                t_left, to.eng.n2_pct);
     }
-    snprintf(path, sizeof path, "%s/fig6.gp", dir);
-    FILE *gp = fopen(path, "w");
+    FILE *gp = out_open(dir, "fig6.gp");
     if (!gp) {
-        fprintf(stderr, "pssm_transient: %s: cannot write\n", path);
         return 1;
     }
     fprintf(gp,
@@ -208,14 +228,7 @@ static int fig6(const char *dir, double hz, double mach)
             "'' every ::1 using 1:2 with lines lw 1 dt 2 title 'N1 (%%)'\n",
             dir, g_d.name, mach, hz, dir);
     fclose(gp);
-    char cmd[1400];
-    snprintf(cmd, sizeof cmd, "gnuplot '%s/fig6.gp'", dir);
-    int rc = system(cmd);
-    if (rc != 0) {
-        fprintf(stderr, "pssm_transient: gnuplot failed (%d)\n", rc);
-        return 1;
-    }
-    return 0;
+    return run_gnuplot(dir, "fig6.gp");
 }
 
 /* Fig. 9 (consistency, REFERENCE.md): sea level static, the steady-state
@@ -322,12 +335,8 @@ static int fig9(const char *dir, double hz)
     if (n_on <= 0 || n_off != n_on) {
         return 1;
     }
-    char path[1200];
-    mkdir(dir, 0775);
-    snprintf(path, sizeof path, "%s/fig9.csv", dir);
-    FILE *csv = fopen(path, "w");
+    FILE *csv = out_open(dir, "fig9.csv");
     if (!csv) {
-        fprintf(stderr, "pssm_transient: %s: cannot write\n", path);
         return 1;
     }
     fprintf(csv, "t_s,pla_deg,n2_soak_pct,fn_soak_kn,n2_nosoak_pct,fn_nosoak_kn,n2_steady_pct,"
@@ -339,10 +348,8 @@ static int fig9(const char *dir, double hz)
     fclose(csv);
     printf("fig9: SLS %g Hz, %d steps per run; budget hits: soakage %s %ld, off %ld\n", hz, n_on,
            soak_data ? "on" : "(data: off)", hits[0], hits[1]);
-    snprintf(path, sizeof path, "%s/fig9.gp", dir);
-    FILE *gp = fopen(path, "w");
+    FILE *gp = out_open(dir, "fig9.gp");
     if (!gp) {
-        fprintf(stderr, "pssm_transient: %s: cannot write\n", path);
         return 1;
     }
     fprintf(gp,
@@ -357,17 +364,11 @@ static int fig9(const char *dir, double hz)
             "'' every ::1 using 1:4 with lines lw 2 title 'FN transient, soakage on', "
             "'' every ::1 using 1:6 with lines lw 1 dt 2 title 'FN transient, soakage off', "
             "'' every ::1 using 1:3 axes x1y2 with lines lw 1 title 'N2 transient (soakage on)', "
-            "'' every ::1 using 1:7 axes x1y2 with lines lw 2 dt 3 lc rgb '#8b4513' title 'N2 steady-state mode'\n",
+            "'' every ::1 using 1:7 axes x1y2 with lines lw 2 dt 3 lc rgb '#8b4513' title 'N2 "
+            "steady-state mode'\n",
             dir, g_d.name, hz, dir);
     fclose(gp);
-    char cmd[1400];
-    snprintf(cmd, sizeof cmd, "gnuplot '%s/fig9.gp'", dir);
-    int rc = system(cmd);
-    if (rc != 0) {
-        fprintf(stderr, "pssm_transient: gnuplot failed (%d)\n", rc);
-        return 1;
-    }
-    return 0;
+    return run_gnuplot(dir, "fig9.gp");
 }
 
 int main(int argc, char **argv)
