@@ -298,9 +298,9 @@ typedef struct {
     /* surge event model (mdl_surge.c) */
     int surge_phase, surge_count, surge_recent;
     double surge_t_s, surge_wf_kgps, surge_dw, surge_deff, last_hpc_sm_pct;
-    /* rest regime: matched state at entry and the stopping spool speeds */
+    /* rest regime: the stopping spool speeds (x holds the matched state of the entry step) */
     bool at_rest;
-    double x_rest[MDL_NX_MAX], n_rest_rel[2];
+    double n_rest_rel[2];
     mdl_trans_stats_t stats;
 } mdl_trans_state_t;
 

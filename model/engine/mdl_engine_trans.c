@@ -319,7 +319,6 @@ static void rest_enter_maybe(mdl_engine_t *e, const mdl_trans_in_t *in, int rc)
     if (rc == 0 && !t->at_rest && t->x[X_N1] < MDL_REST_N_REL && t->x[X_N2] < MDL_REST_N_REL &&
         !rest_driven(t, in)) {
         t->at_rest = true;
-        memcpy(t->x_rest, t->x, sizeof t->x_rest);
         t->n_rest_rel[0] = t->x[X_N1];
         t->n_rest_rel[1] = t->x[X_N2];
     }
@@ -329,8 +328,7 @@ static void rest_leave(mdl_engine_t *e)
 {
     mdl_trans_state_t *t = &e->trans;
     t->at_rest = false;
-    memcpy(t->x, t->x_rest, sizeof t->x);
-    memcpy(t->x_prev, t->x_rest, sizeof t->x_prev);
+    memcpy(t->x_prev, t->x, sizeof t->x_prev); /* t->x: the state held since entry */
     t->n1_old_rel = t->x[X_N1];
     t->n2_old_rel = t->x[X_N2];
     t->dt_prev_s = 0.0; /* no extrapolation from the held state */
@@ -359,11 +357,11 @@ static int rest_step(mdl_engine_t *e, const mdl_trans_in_t *in, double dt_s, mdl
         double n = t->n_rest_rel[k] - MDL_REST_DECEL_REL_PER_S * dt_s;
         t->n_rest_rel[k] = n > 0.0 ? n : 0.0;
     }
-    t->n1_old_rel = t->x_rest[X_N1];
-    t->n2_old_rel = t->x_rest[X_N2];
-    fill_out(e, t->x_rest, dt_s, false, out);
-    double f1 = t->x_rest[X_N1] > 0.0 ? t->n_rest_rel[0] / t->x_rest[X_N1] : 0.0;
-    double f2 = t->x_rest[X_N2] > 0.0 ? t->n_rest_rel[1] / t->x_rest[X_N2] : 0.0;
+    t->n1_old_rel = t->x[X_N1];
+    t->n2_old_rel = t->x[X_N2];
+    fill_out(e, t->x, dt_s, false, out);
+    double f1 = t->x[X_N1] > 0.0 ? t->n_rest_rel[0] / t->x[X_N1] : 0.0;
+    double f2 = t->x[X_N2] > 0.0 ? t->n_rest_rel[1] / t->x[X_N2] : 0.0;
     scale_speed(f1, &out->eng.n1_rpm, &out->eng.n1_pct, &out->eng.n1c_pct);
     scale_speed(f2, &out->eng.n2_rpm, &out->eng.n2_pct, &out->eng.n2c_pct);
     /* the held flows (a few 10 g/s at entry) stop with the spools */
