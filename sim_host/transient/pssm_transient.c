@@ -64,14 +64,24 @@ typedef struct {
     mdl_engine_out_t idle, dry, rh;
 } pts_t;
 
+/* stand-in DECU's steady WF/P3 line: interpolated on N2 between the steady
+ * idle and max-dry points; *f returns the N2 fraction of that span (0..1) */
+static double wfp3_line(const mdl_engine_out_t *idle, const mdl_engine_out_t *dry, double n2_pct,
+                        double *f)
+{
+    double g = (n2_pct - idle->n2_pct) / (dry->n2_pct - idle->n2_pct);
+    g = g < 0.0 ? 0.0 : (g > 1.0 ? 1.0 : g);
+    *f = g;
+    double r0 = idle->wf_kgps / idle->p3_pa, r1 = dry->wf_kgps / dry->p3_pa;
+    return r0 + g * (r1 - r0);
+}
+
 /* stand-in DECU: up = towards max reheat, else towards idle */
 static void demand(const pts_t *p, const mdl_engine_out_t *o, bool up, double dt, double *t_rh,
                    mdl_trans_in_t *ti)
 {
-    double f = (o->n2_pct - p->idle.n2_pct) / (p->dry.n2_pct - p->idle.n2_pct);
-    f = f < 0.0 ? 0.0 : (f > 1.0 ? 1.0 : f);
-    double r0 = p->idle.wf_kgps / p->idle.p3_pa, r1 = p->dry.wf_kgps / p->dry.p3_pa;
-    double ratio = r0 + f * (r1 - r0);
+    double f;
+    double ratio = wfp3_line(&p->idle, &p->dry, o->n2_pct, &f);
     if (up) {
         /* acceleration: the limit line, but rising by at least 0.05 kg/s per
          * second (after a start the metal still soaks heat, P3 is below the
@@ -291,10 +301,8 @@ static int fig9_run(mdl_engine_t *ss, bool soak, double hz, double *n2, double *
             fprintf(stderr, "pssm_transient: steady PLA %.1f: %s\n", in.pla_deg, st.message);
             return -1;
         }
-        double f = (to.eng.n2_pct - idle.n2_pct) / (dry.n2_pct - idle.n2_pct);
-        f = f < 0.0 ? 0.0 : (f > 1.0 ? 1.0 : f);
-        double r =
-            idle.wf_kgps / idle.p3_pa + f * (dry.wf_kgps / dry.p3_pa - idle.wf_kgps / idle.p3_pa);
+        double f;
+        double r = wfp3_line(&idle, &dry, to.eng.n2_pct, &f);
         double hi = 1.3 * r * to.eng.p3_pa, lo = 0.6 * r * to.eng.p3_pa;
         double wf = so.wf_kgps;
         ti.wf_kgps = wf > hi ? hi : (wf < lo ? lo : wf);
