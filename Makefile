@@ -58,6 +58,11 @@ endif
 # BOARD_FW_LDFLAGS (e.g. -static) and BOARD_STACK_BUDGET_BYTES.
 include boards/$(BOARD)/board.mk
 CFLAGS_COMMON += -Iboards/$(BOARD) $(BOARD_CFLAGS)
+# ASan/UBSan need the dynamic runtime: a sanitized image links dynamically
+# (the box image proper stays -static).
+ifeq ($(SAN),1)
+BOARD_FW_LDFLAGS := $(filter-out -static,$(BOARD_FW_LDFLAGS))
+endif
 # The HAL library of this board (hal/module.mk builds one per backend).
 HAL_LIB := hal_$(BOARD_HAL_CAN)
 
