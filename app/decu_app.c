@@ -598,6 +598,36 @@ static void sync_back(decu_app_t *app)
     }
 }
 
+/* The lockstep wait, in slices of at most DECU_STOP_SLICE_NS with the stop
+ * flag checked before each: the HAL restarts its ppoll after a signal (so the
+ * watchdog's timer signal does not end a wait early), so a SIGTERM/SIGINT
+ * that arrives while the box waits for a SYNC is seen here within one slice,
+ * not after the whole sync timeout (up to 600 s).  HAL_OK when readable,
+ * HAL_E_TIMEOUT after timeout_ns, HAL_E_STATE when app->stop is set, else the
+ * HAL's error. */
+#define DECU_STOP_SLICE_NS 20000000u /* 20 ms */
+#define DECU_STOP_MAX_SLICES ((600000u / 20u) + 2u) /* --sync-timeout is at most 600 s */
+static hal_status_t wait_bus_or_stop(decu_app_t *app, hal_can_bus_t bus, uint64_t timeout_ns)
+{
+    const uint64_t start = hal_time_mono_ns();
+    hal_status_t st = HAL_E_TIMEOUT;
+    for (uint32_t i = 0u; i < DECU_STOP_MAX_SLICES; i++) {
+        if (app->stop != 0) {
+            return HAL_E_STATE;
+        }
+        const uint64_t spent = hal_time_mono_ns() - start;
+        if ((i > 0u) && (spent >= timeout_ns)) {
+            break;
+        }
+        const uint64_t rem = (spent >= timeout_ns) ? 0u : (timeout_ns - spent);
+        st = hal_can_wait(bus, (rem < DECU_STOP_SLICE_NS) ? rem : DECU_STOP_SLICE_NS);
+        if (st != HAL_E_TIMEOUT) {
+            break;
+        }
+    }
+    return st;
+}
+
 int decu_app_lockstep_frame(decu_app_t *app, uint64_t timeout_ns)
 {
     decu_eio_t *e = &app->eio;
@@ -605,7 +635,10 @@ int decu_app_lockstep_frame(decu_app_t *app, uint64_t timeout_ns)
      * are queued or readable, so a look first would be one more ppoll per
      * frame. */
     if (!e->sync_pending) {
-        const hal_status_t st = hal_can_wait(e->bus, timeout_ns);
+        const hal_status_t st = wait_bus_or_stop(app, e->bus, timeout_ns);
+        if ((st == HAL_E_STATE) && (app->stop != 0)) {
+            return -1; /* stop signal while waiting: decu_app_run leaves its loop */
+        }
         if (st == HAL_E_TIMEOUT) {
             app->last_sync_ns = hal_time_mono_ns();
             sync_lost(app);

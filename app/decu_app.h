@@ -119,7 +119,8 @@ decu_app_status_t decu_app_init(decu_app_t *app, const decu_config_t *cfg);
 
 /* Lockstep: wait up to timeout_ns for SIM_SYNC, run its frame, send the
  * answer.  Returns 1 when a frame ran, 0 when none (timeout or other
- * traffic), -1 on a bus error. */
+ * traffic), -1 on a bus error or when app->stop was set while it waited
+ * (checked every 20 ms of the wait). */
 int decu_app_lockstep_frame(decu_app_t *app, uint64_t timeout_ns);
 
 /* Run until cfg.max_frames frames ran or app->stop is set; 0 on a clean stop. */

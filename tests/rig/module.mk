@@ -21,6 +21,8 @@ SCRIPT_TESTS += tests/rig/test_rig_san.sh
 SCRIPT_TESTS += tests/rig/test_rig_reheat.sh
 SCRIPT_TESTS += tests/rig/test_rig_vcan.sh
 SCRIPT_TESTS += tests/rig/test_decu_realtime.sh
+# SIGTERM: clean stop with the report while waiting for SYNC, in real time, mid-run.
+SCRIPT_TESTS += tests/rig/test_decu_sigterm.sh
 SCRIPT_TESTS += tests/rig/test_rig_qs_realtime.sh
 # Scripted stand-in DECU for the rig's own bus tests (not a controller).
 $(eval $(call program,rig_test_decu,tests/rig/rig_test_decu.c,$(HAL_LIB) pssm_can_rig,-lm,))
