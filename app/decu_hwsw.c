@@ -29,8 +29,7 @@ float decu_hwsw_mmv_frac(const decu_hwsw_params_t *p, float wf_kgps)
     return decu_clampf(decu_tab_inverse(&p->mmv_cal, wf_kgps), 0.0f, 1.0f);
 }
 
-/* The LVDT feedback of actuator A. */
-static const decu_sig_t *feedback(const decu_meas_t *m, decu_act_t a)
+const decu_sig_t *decu_hwsw_act_pos(const decu_meas_t *m, decu_act_t a)
 {
     switch (a) {
     case DECU_ACT_RH0:
@@ -59,7 +58,7 @@ void decu_hwsw_step(decu_hwsw_t *h, const decu_hwsw_params_t *p, const decu_dema
     h->dem_frac[DECU_ACT_VIGV] = decu_clampf(d->vigv_dem_frac, 0.0f, 1.0f);
     h->dem_frac[DECU_ACT_NOZ] = decu_clampf(d->noz_dem_frac, 0.0f, 1.0f);
     for (uint32_t a = 0u; a < (uint32_t)DECU_ACT_N; a++) {
-        const decu_sig_t *fb = feedback(m, (decu_act_t)a);
+        const decu_sig_t *fb = decu_hwsw_act_pos(m, (decu_act_t)a);
         if (!fb->ok) {
             h->fb_invalid[a]++;
         }

@@ -64,6 +64,11 @@ void decu_hwsw_step(decu_hwsw_t *h, const decu_hwsw_params_t *p, const decu_dema
  * feedback; *integ is the integral state. */
 float decu_hwsw_loop(const decu_loop_gain_t *g, float tm_max_ma, float int_max_ma, float dem,
                      float pos, bool pos_ok, float *integ, float dt_s);
+/* The LVDT feedback position of actuator A in the measurements (stroke
+ * fraction 0..1 and its validity): the one mapping from decu_act_t to the
+ * ENG_ACT_POS / ENG_RH_POS signals, used by the position loops here and by
+ * the actuator check (decu_mon_act.c).  DECU_ACT_N gives the MMV's. */
+const decu_sig_t *decu_hwsw_act_pos(const decu_meas_t *m, decu_act_t a);
 /* Main fuel demand to metering valve position via the calibration table. */
 float decu_hwsw_mmv_frac(const decu_hwsw_params_t *p, float wf_kgps);
 

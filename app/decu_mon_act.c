@@ -37,22 +37,6 @@ static float absf(float v)
     return (v < 0.0f) ? -v : v;
 }
 
-static const decu_sig_t *pos_of(const decu_meas_t *m, uint32_t i)
-{
-    switch (i) {
-    case DECU_ACT_MMV:
-        return &m->mmv_frac;
-    case DECU_ACT_RH0:
-        return &m->rh0_frac;
-    case DECU_ACT_RH1:
-        return &m->rh1_frac;
-    case DECU_ACT_VIGV:
-        return &m->vigv_frac;
-    default:
-        return &m->noz_frac;
-    }
-}
-
 void decu_mon_act_step(decu_mon_act_t *a, const float dem_frac[DECU_ACT_N], const decu_meas_t *m,
                        bool in_duty, decu_fault_t *f, uint32_t frame, const decu_fault_freeze_t *ff)
 {
@@ -65,7 +49,7 @@ void decu_mon_act_step(decu_mon_act_t *a, const float dem_frac[DECU_ACT_N], cons
     };
     for (uint32_t i = 0u; i < (uint32_t)DECU_ACT_N; i++) {
         const act_cfg_t *c = &k_act[i];
-        const decu_sig_t *pos = pos_of(m, i);
+        const decu_sig_t *pos = decu_hwsw_act_pos(m, (decu_act_t)i);
         if (a->fail[i] != (uint8_t)DECU_ACTF_NONE) {
             continue;
         }

@@ -182,6 +182,13 @@ static void test_hwsw_step_and_calibration(void **state)
     assert_float_equal(h.cur_ma[DECU_ACT_RH1], 200.0f * 0.05f, 1e-3);
     assert_float_equal(h.cur_ma[DECU_ACT_VIGV], 0.0f, 1e-4);
     assert_true(h.hpsov_open && h.ign_rh_on && !h.ign_a_on);
+    /* the one feedback accessor (loops and actuator check): each actuator
+     * reads its own LVDT signal (the positions above are all different) */
+    assert_ptr_equal(decu_hwsw_act_pos(&m, DECU_ACT_MMV), &m.mmv_frac);
+    assert_ptr_equal(decu_hwsw_act_pos(&m, DECU_ACT_RH0), &m.rh0_frac);
+    assert_ptr_equal(decu_hwsw_act_pos(&m, DECU_ACT_RH1), &m.rh1_frac);
+    assert_ptr_equal(decu_hwsw_act_pos(&m, DECU_ACT_VIGV), &m.vigv_frac);
+    assert_ptr_equal(decu_hwsw_act_pos(&m, DECU_ACT_NOZ), &m.noz_frac);
     /* stale LVDT message: every loop to null, counted */
     m.mmv_frac.ok = false;
     decu_hwsw_step(&h, &g_p.hw, &d, &lg, &m, 1.0f / 140.0f);
