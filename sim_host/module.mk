@@ -12,4 +12,4 @@ RIG_LIB_SRCS := sim_host/rig_canlog.c sim_host/rig_bus.c sim_host/rig_scen.c sim
                 sim_host/rig_malf.c
 $(eval $(call static_lib,rig_core,$(RIG_LIB_SRCS),$(RIG_MODEL_CFLAGS)))
 $(call objs,sim_host/rig_main.c): EXTRA_CFLAGS := $(RIG_MODEL_CFLAGS)
-$(eval $(call program,rig,sim_host/rig_main.c,rig_core sim_hostif $(RIG_PLANT_LIBS) $(HAL_LIB) pssm_can_rig,$(RIG_PLANT_LDLIBS),))
+$(eval $(call program,rig,sim_host/rig_main.c sim_host/sim_out.c,rig_core sim_hostif $(RIG_PLANT_LIBS) $(HAL_LIB) pssm_can_rig,$(RIG_PLANT_LDLIBS),))

@@ -11,6 +11,11 @@
 
 #include "rig.h"
 #include "rig_malf.h"
+#include "sim_out.h"
+
+/* Upper bounds of the numeric options: a year of minor frames, a day in ms. */
+#define RIG_MAX_FRAMES_OPT 4415040000ull
+#define RIG_MAX_MS_OPT     86400000ull
 
 static rig_t g_rig;
 
@@ -56,23 +61,6 @@ static void usage(FILE *fp)
         "(message says why), 2 a bad command line, scenario, data file or interface.\n");
 }
 
-/* Whole decimal number, no sign, no spaces, no hex: 0 or -1. */
-static int parse_u64(const char *s, uint64_t *out)
-{
-    if (s[0] == '\0' || strlen(s) > 18u) {
-        return -1;
-    }
-    uint64_t v = 0u;
-    for (const char *p = s; *p != '\0'; p++) {
-        if (*p < '0' || *p > '9') {
-            return -1;
-        }
-        v = v * 10u + (uint64_t)(*p - '0');
-    }
-    *out = v;
-    return 0;
-}
-
 int main(int argc, char **argv)
 {
     enum { OPT_CHECK = 1000, OPT_LIST_MALF, OPT_CTL, OPT_CTL_HOLD };
@@ -98,6 +86,7 @@ int main(int argc, char **argv)
         {"help", no_argument, NULL, 'h'},
         {NULL, 0, NULL, 0},
     };
+    sim_out_set_tool("rig");
     rig_t *rig = &g_rig;
     const char *scen_path = NULL, *acft_if = NULL, *log_path = NULL;
     const char *engine_file = "data/engines/ej200_class.cfg";
@@ -105,7 +94,8 @@ int main(int argc, char **argv)
     int n_if = 0;
     int clock_opt = -1;
     bool check_only = false;
-    uint64_t frames = 0u, late_ms = 200u, rep_ms = 1000u, lim_ms = 10000u, wait_ms = 5000u;
+    unsigned long long frames = 0u, late_ms = 200u, rep_ms = 1000u, lim_ms = 10000u,
+                       wait_ms = 5000u;
     bool have_frames = false;
     int c;
     while ((c = getopt_long(argc, argv, "S:e:a:c:f:o:L:E:l:r:x:s:pqh", opts, NULL)) != -1) {
@@ -138,9 +128,17 @@ int main(int argc, char **argv)
         case 'r':
         case 'x':
         case 's': {
-            uint64_t v = 0u;
-            if (parse_u64(optarg, &v) != 0) {
-                fprintf(stderr, "rig: -%c takes a whole decimal number, not '%s'\n", c, optarg);
+            /* strict whole numbers with their ranges (sim_cli_uint, shared
+             * with pssm-ctl and pssm_deck; issue 11 item 14) */
+            const char *name = (c == 'f')   ? "--frames"
+                               : (c == 'l') ? "--late-ms"
+                               : (c == 'r') ? "--silence-report-ms"
+                               : (c == 'x') ? "--silence-limit-ms"
+                                            : "--wait-decu";
+            const unsigned long long lo = (c == 'r' || c == 'x') ? 1u : 0u;
+            const unsigned long long hi = (c == 'f') ? RIG_MAX_FRAMES_OPT : RIG_MAX_MS_OPT;
+            unsigned long long v = 0u;
+            if (sim_cli_uint(name, optarg, lo, hi, (c == 'f') ? "frames" : "ms", &v) != 0) {
                 return 2;
             }
             if (c == 'f') {
@@ -213,10 +211,6 @@ int main(int argc, char **argv)
     }
     if (rig->ctl_hold && rig->ctl_path == NULL) {
         fprintf(stderr, "rig: --ctl-hold needs --ctl PATH\n");
-        return 2;
-    }
-    if (lim_ms == 0u || rep_ms == 0u) {
-        fprintf(stderr, "rig: silence limits must be at least 1 ms\n");
         return 2;
     }
     rig->clock = (clock_opt >= 0) ? (rig_clock_t)clock_opt

@@ -101,3 +101,25 @@ int sim_cli_num(const char *opt, const char *s, double lo, double hi, const char
     *v = x;
     return 0;
 }
+
+int sim_cli_uint(const char *opt, const char *s, unsigned long long lo, unsigned long long hi,
+                 const char *unit, unsigned long long *v)
+{
+    size_t n = strlen(s);
+    int ok = n > 0 && n <= 18;
+    unsigned long long x = 0;
+    for (size_t i = 0; i < n && ok; ++i) {
+        ok = s[i] >= '0' && s[i] <= '9';
+        x = x * 10u + (unsigned long long)(s[i] - '0');
+    }
+    if (!ok) {
+        fprintf(stderr, "%s: option %s '%s': not a whole decimal number\n", g_tool, opt, s);
+        return -1;
+    }
+    if (x < lo || x > hi) {
+        fprintf(stderr, "%s: option %s %s: outside %llu..%llu %s\n", g_tool, opt, s, lo, hi, unit);
+        return -1;
+    }
+    *v = x;
+    return 0;
+}

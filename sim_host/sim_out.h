@@ -1,4 +1,5 @@
-/* Checked output for the sim_host tools (pssm_deck, pssm_transient): an
+/* Checked output for the sim_host tools (pssm_deck, pssm_transient; the
+ * strict numbers also for the rig and pssm-ctl): an
  * output file whose every write is checked, standard output checked, and
  * strict command-line numbers.  A full file system, a closed pipe or
  * /dev/full gives a clear message and a non-zero exit instead of a
@@ -30,5 +31,11 @@ int sim_out_stdout_ok(void);
  * digits, point, exponent), nothing else, within [LO, HI] of UNIT.
  * 0, or -1 with a message naming OPT. */
 int sim_cli_num(const char *opt, const char *s, double lo, double hi, const char *unit, double *v);
+/* A whole number from the command line, strictly: decimal digits only (no
+ * sign, space, point, exponent or hex; at most 18 digits), within [LO, HI]
+ * of UNIT.  0, or -1 with a message naming OPT ("not a whole decimal
+ * number" / "outside LO..HI UNIT").  The rig and pssm-ctl use it. */
+int sim_cli_uint(const char *opt, const char *s, unsigned long long lo, unsigned long long hi,
+                 const char *unit, unsigned long long *v);
 
 #endif /* SIM_OUT_H */

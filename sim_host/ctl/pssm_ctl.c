@@ -21,6 +21,8 @@
 #include <time.h>
 #include <unistd.h>
 
+#include "sim_out.h"
+
 #define LINE_MAX_BYTES 256
 
 static int g_fd = -1;
@@ -153,8 +155,8 @@ int main(int argc, char **argv)
     char def[108];
     long count = -1, bench = 0;
     int c;
+    sim_out_set_tool("pssm-ctl");
     while ((c = getopt(argc, argv, "+s:t:n:b:h")) != -1) {
-        char *end = NULL;
         switch (c) {
         case 's':
             sock = optarg;
@@ -162,17 +164,18 @@ int main(int argc, char **argv)
         case 't':
         case 'n':
         case 'b': {
-            const long v = strtol(optarg, &end, 10);
-            if (end == optarg || *end != '\0' || v < 1 || v > 100000000) {
-                fprintf(stderr, "pssm-ctl: -%c takes a whole number >= 1, not '%s'\n", c, optarg);
+            unsigned long long v = 0u;
+            const char *name = (c == 't') ? "-t" : ((c == 'n') ? "-n" : "-b");
+            const char *unit = (c == 't') ? "ms" : ((c == 'n') ? "events" : "commands");
+            if (sim_cli_uint(name, optarg, 1u, 100000000u, unit, &v) != 0) {
                 return 2;
             }
             if (c == 't') {
                 g_timeout_ms = (int)v;
             } else if (c == 'n') {
-                count = v;
+                count = (long)v;
             } else {
-                bench = v;
+                bench = (long)v;
             }
             break;
         }

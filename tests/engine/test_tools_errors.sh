@@ -3,13 +3,15 @@
 # pssm_transient is checked (a full file system, here /dev/full, gives a
 # clear message and a non-zero exit instead of a half-written file and exit
 # 0), and command-line numbers are parsed strictly (" -1", "0x10", "1e3m",
-# "inf" and out-of-range values are refused with a message naming the option).
+# "inf" and out-of-range values are refused with a message naming the option;
+# the whole numbers of the rig and pssm-ctl the same way).
 set -u
 ROOT=${PSSM_ROOT:-$(pwd)}
 BIN=${PSSM_BUILD:-$ROOT/build}/host/bin
 D=$BIN/pssm_deck
 T=$BIN/pssm_transient
 [ -x "$D" ] && [ -x "$T" ] || { echo "pssm_deck / pssm_transient not built"; exit 77; }
+[ -x "$BIN/rig" ] && [ -x "$BIN/pssm-ctl" ] || { echo "rig / pssm-ctl not built"; exit 77; }
 [ -w /dev/full ] || { echo "no /dev/full here"; exit 77; }
 cd "$ROOT" || exit 1
 OUT=$(mktemp -d)
@@ -62,5 +64,23 @@ refuse "option --mach ' 0.1': not a decimal number" "$T" --mach " 0.1" fig6 -o "
 refuse "option --hz 5: outside 10..10000 Hz" "$T" --hz 5 fig6 -o "$OUT/t3"
 # and plain decimals still work
 "$D" point --alt 1e3 --mach +0.5 --pla 50.0 >"$OUT/o" 2>"$OUT/e" || bad "plain decimals refused: $(cat "$OUT/e")"
+# 5. whole numbers of the rig and pssm-ctl (one parser, sim_cli_uint):
+# digits only, within the option's range; refused before anything starts
+R=$BIN/rig
+C=$BIN/pssm-ctl
+SC=data/scenarios/fig6.cfg
+refuse "rig: option --frames ' -1': not a whole decimal number" "$R" --scenario $SC --engine-bus x --frames " -1"
+refuse "rig: option --frames '+5': not a whole decimal number" "$R" --scenario $SC --engine-bus x --frames +5
+refuse "rig: option --late-ms '0x10': not a whole decimal number" "$R" --scenario $SC --engine-bus x --late-ms 0x10
+refuse "rig: option --wait-decu '1e3': not a whole decimal number" "$R" --scenario $SC --engine-bus x --wait-decu 1e3
+refuse "rig: option --silence-limit-ms 0: outside 1..86400000 ms" "$R" --scenario $SC --engine-bus x --silence-limit-ms 0
+refuse "rig: option --frames 99999999999: outside 0..4415040000 frames" "$R" --scenario $SC --engine-bus x --frames 99999999999
+refuse "pssm-ctl: option -t ' 5': not a whole decimal number" "$C" -s "$OUT/none.sock" -t " 5" status
+refuse "pssm-ctl: option -n '+5': not a whole decimal number" "$C" -s "$OUT/none.sock" -n +5 sub
+refuse "pssm-ctl: option -b '5x': not a whole decimal number" "$C" -s "$OUT/none.sock" -b 5x status
+refuse "pssm-ctl: option -t 0: outside 1..100000000 ms" "$C" -s "$OUT/none.sock" -t 0 status
+# a good number goes on to the connection (and fails there: no rig)
+refuse "pssm-ctl: cannot connect to the rig at $OUT/none.sock" "$C" -s "$OUT/none.sock" -t 50 status
+"$R" --scenario $SC --engine-bus x --frames 140 --check >"$OUT/o" 2>"$OUT/e" || bad "rig --frames 140 --check refused: $(cat "$OUT/e")"
 [ "$fail" -eq 0 ] && echo "tools: write errors and bad numbers refused"
 exit "$fail"
