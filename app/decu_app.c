@@ -605,24 +605,24 @@ static void sync_back(decu_app_t *app)
  * not after the whole sync timeout (up to 600 s).  HAL_OK when readable,
  * HAL_E_TIMEOUT after timeout_ns, HAL_E_STATE when app->stop is set, else the
  * HAL's error. */
-#define DECU_STOP_SLICE_NS 20000000u /* 20 ms */
+#define DECU_STOP_SLICE_NS   20000000u              /* 20 ms */
 #define DECU_STOP_MAX_SLICES ((600000u / 20u) + 2u) /* --sync-timeout is at most 600 s */
 static hal_status_t wait_bus_or_stop(decu_app_t *app, hal_can_bus_t bus, uint64_t timeout_ns)
 {
     const uint64_t start = hal_time_mono_ns();
     hal_status_t st = HAL_E_TIMEOUT;
-    for (uint32_t i = 0u; i < DECU_STOP_MAX_SLICES; i++) {
-        if (app->stop != 0) {
-            return HAL_E_STATE;
-        }
+    bool more = true;
+    for (uint32_t i = 0u; more && (i < DECU_STOP_MAX_SLICES); i++) {
         const uint64_t spent = hal_time_mono_ns() - start;
-        if ((i > 0u) && (spent >= timeout_ns)) {
-            break;
-        }
-        const uint64_t rem = (spent >= timeout_ns) ? 0u : (timeout_ns - spent);
-        st = hal_can_wait(bus, (rem < DECU_STOP_SLICE_NS) ? rem : DECU_STOP_SLICE_NS);
-        if (st != HAL_E_TIMEOUT) {
-            break;
+        if (app->stop != 0) {
+            st = HAL_E_STATE;
+            more = false;
+        } else if ((i > 0u) && (spent >= timeout_ns)) {
+            more = false; /* timed out: st is HAL_E_TIMEOUT */
+        } else {
+            const uint64_t rem = (spent >= timeout_ns) ? 0u : (timeout_ns - spent);
+            st = hal_can_wait(bus, (rem < DECU_STOP_SLICE_NS) ? rem : DECU_STOP_SLICE_NS);
+            more = (st == HAL_E_TIMEOUT);
         }
     }
     return st;
