@@ -26,8 +26,12 @@ rm -rf "$OUT"; mkdir -p "$OUT"
 cd "$ROOT"
 if [ "${PSSM_SKIP_SAN:-0}" = 1 ]; then echo "skipped: PSSM_SKIP_SAN=1"; exit 77; fi
 t0=$SECONDS
-env -u MAKEFLAGS -u MAKELEVEL -u MFLAGS make -s -j2 BOARD=x86_uxbus SAN=1 BUILD="$BUILD" \
-    "$SBIN/decu" "$SBIN/rig" >"$OUT/build.txt" 2>&1 ||
+# BUILD as the plain builds name it (relative under the tree, as `make`
+# does): the -MMD dependency files name their targets that way, and an
+# absolute BUILD would miss them (a stale version record after a commit).
+MB=${BUILD#"$ROOT"/}
+env -u MAKEFLAGS -u MAKELEVEL -u MFLAGS make -s -j2 BOARD=x86_uxbus SAN=1 BUILD="$MB" \
+    "$MB/x86_uxbus-san/bin/decu" "$MB/x86_uxbus-san/bin/rig" >"$OUT/build.txt" 2>&1 ||
     { echo "FAIL: sanitized build (make BOARD=x86_uxbus SAN=1)"; tail -20 "$OUT/build.txt"; exit 1; }
 echo "sanitized build $((SECONDS - t0)) s"
 # The sanitized rig loads the plain build's guess table (same model code and
@@ -78,7 +82,15 @@ run_pair() {
 run_pair start_slam "$SBIN/decu" "$SBIN/rig" tests/rig/scen/start_slam.cfg
 /usr/bin/python3 tests/rig/check_start_slam.py "$OUT/start_slam" data/engines/ej200_class_sched.cfg || fail=1
 run_pair start_slam_plain "$BIN/decu" "$BIN/rig" tests/rig/scen/start_slam.cfg
-/usr/bin/python3 tests/rig/compare_runs.py "$OUT/start_slam" "$OUT/start_slam_plain" ||
+# compared without the version records (DECU_VERSION 0x700, _REV 0x701,
+# DECUn_VERSION 0x710/0x711): their build_dirty bit differs when the two
+# builds were made at different states of a work tree being edited
+for r in start_slam start_slam_plain; do
+    mkdir -p "$OUT/cmp/$r"
+    cp "$OUT/$r/engine1.csv" "$OUT/cmp/$r/"
+    grep -Ev ' (700|701|710|711)#' "$OUT/$r/can.log" >"$OUT/cmp/$r/can.log"
+done
+/usr/bin/python3 tests/rig/compare_runs.py "$OUT/cmp/start_slam" "$OUT/cmp/start_slam_plain" ||
     { echo "FAIL: the sanitized closed loop differs from the plain one"; fail=1; }
 
 . tests/rig/mon_lib.sh
