@@ -1614,13 +1614,11 @@ def busload_report(dbs, limit=40.0):
 # ---------------------------------------------------------------------------
 
 
-def extract_raw(sig, data):
-    """Raw value of SIG from frame bytes DATA, bit by bit from the DBC rule."""
-    bits = sig.bit_positions()  # Intel: LSB first; Motorola: MSB first
-    if sig.little_endian:
-        order = bits
-    else:
-        order = list(reversed(bits))
+def extract_raw(sig, data, order=None):
+    """Raw value of SIG from frame bytes DATA, bit by bit from the DBC rule.
+    ORDER: the bit order of raw_order(SIG), when the caller has it."""
+    if order is None:
+        order = raw_order(sig)
     v = 0
     for i, pos in enumerate(order):
         if data[pos // 8] >> (pos % 8) & 1:
@@ -1630,12 +1628,32 @@ def extract_raw(sig, data):
     return v
 
 
-def e2e_crc(data, data_id):
-    crc = 0xFF
-    for b in [data_id & 0xFF, data_id >> 8] + list(data[1:]):
-        crc ^= b
+def raw_order(sig):
+    """Frame bit positions of SIG's raw value, least significant first."""
+    bits = sig.bit_positions()  # Intel: LSB first; Motorola: MSB first
+    return bits if sig.little_endian else list(reversed(bits))
+
+
+def _crc8_1d_table():
+    tab = []
+    for b in range(256):
+        crc = b
         for _ in range(8):
             crc = ((crc << 1) ^ 0x1D) & 0xFF if crc & 0x80 else (crc << 1) & 0xFF
+        tab.append(crc)
+    return tab
+
+
+_CRC8_1D = _crc8_1d_table()
+
+
+def e2e_crc(data, data_id):
+    """CRC-8 polynomial 0x1D, start 0xFF, final XOR 0xFF over the data id
+    (low, high byte) and the payload after the CRC byte (a byte-wise table
+    of the bit-wise definition)."""
+    crc = 0xFF
+    for b in [data_id & 0xFF, data_id >> 8] + list(data[1:]):
+        crc = _CRC8_1D[crc ^ b]
     return crc ^ 0xFF
 
 
@@ -1645,11 +1663,24 @@ def decode_log(lines, buses, out):
     is ok / crc_error / wrong_length / unknown_id.  Returns the row count."""
     rows = 0
     out.write("time_s,iface,message,signal,raw,physical,check\n")
+    # Per database: the message of each (id, extended) (the last one of the
+    # DBC, as a scan would find), and per signal its bit order and the text
+    # of each physical value met so far (exact Fraction arithmetic, rounded
+    # once: the same text as computing it afresh, much faster on a long log).
+    index = {}
+    for db in set(buses.values()):
+        by_id = {}
+        for cand in db.messages:
+            e2e_id = msg_attr(db, cand, "PssmE2EDataId") if msg_attr(db, cand, "PssmE2E") else None
+            by_id[(cand.frame_id, cand.extended)] = (
+                cand, e2e_id, [(sg, raw_order(sg), {}) for sg in cand.signals])
+        index[id(db)] = by_id
+    line_re = re.compile(r"^\((\d+\.\d+)\)\s+(\S+)\s+([0-9A-Fa-f]+)#([0-9A-Fa-f]*)$")
     for lineno, line in enumerate(lines, 1):
         line = line.strip()
         if not line:
             continue
-        m = re.match(r"^\((\d+\.\d+)\)\s+(\S+)\s+([0-9A-Fa-f]+)#([0-9A-Fa-f]*)$", line)
+        m = line_re.match(line)
         if not m:
             raise DbcError("log:%d: error: not a candump line: %s" % (lineno, line))
         t, iface, fid_hex, hexdata = m.groups()
@@ -1658,27 +1689,27 @@ def decode_log(lines, buses, out):
         db = buses[iface]
         fid = int(fid_hex, 16)
         ext = len(fid_hex) == 8
-        msg = None
-        for cand in db.messages:
-            if cand.frame_id == fid and cand.extended == ext:
-                msg = cand
+        hit = index[id(db)].get((fid, ext))
         data = bytes.fromhex(hexdata)
-        if msg is None:
+        if hit is None:
             out.write("%s,%s,0x%X,,,,unknown_id\n" % (t, iface, fid))
             rows += 1
             continue
+        msg, e2e_id, sigs = hit
         if len(data) != msg.length:
             out.write("%s,%s,%s,,,,wrong_length\n" % (t, iface, msg.name))
             rows += 1
             continue
         check = "ok"
-        if msg_attr(db, msg, "PssmE2E"):
-            if data[0] != e2e_crc(data, msg_attr(db, msg, "PssmE2EDataId")):
-                check = "crc_error"
-        for sg in msg.signals:
-            raw = extract_raw(sg, data)
-            phys = raw * sg.factor + sg.offset
-            out.write("%s,%s,%s,%s,%d,%.17g,%s\n" % (t, iface, msg.name, sg.name, raw, float(phys), check))
+        if e2e_id is not None and data[0] != e2e_crc(data, e2e_id):
+            check = "crc_error"
+        for sg, order, texts in sigs:
+            raw = extract_raw(sg, data, order)
+            text = texts.get(raw)
+            if text is None:
+                text = "%d,%.17g" % (raw, float(raw * sg.factor + sg.offset))
+                texts[raw] = text
+            out.write("%s,%s,%s,%s,%s,%s\n" % (t, iface, msg.name, sg.name, text, check))
             rows += 1
     return rows
 
