@@ -123,11 +123,13 @@ static void task_mon_evt(void *ctx, uint64_t k)
         decu_mon_evt_init(&app->evt);
         return;
     }
-    decu_mon_evt_step(&app->evt, &app->evt_par, &app->ip.m, !app->sens.p3_synth,
+    const decu_mon_evt_measured_t meas = {!app->sens.p3_synth, !app->sens.n1_synth,
+                                          !app->sens.n2_synth};
+    decu_mon_evt_step(&app->evt, &app->evt_par, &app->ip.m, &meas,
                       app->ctl.d.wf_dem_kgps, &app->lg, &app->cmd, app->acft.in.alt_m, &app->fault,
                       (uint32_t)k, &app->ff);
     /* the monitors' requests on what the logic sees */
-    if (app->evt.rh_cancel || app->sens.rh_inhibit || app->act.rh_inhibit) {
+    if (app->evt.rh_off || app->sens.rh_inhibit || app->act.rh_inhibit) {
         app->cmd.reheat_enable = false;
     }
     if (app->evt.fuel_cut) {
@@ -252,8 +254,10 @@ static void task_eio_out(void *ctx, uint64_t k)
         o.cur_ma[a] = app->hw.cur_ma[a];
         o.dem_frac[a] = app->hw.dem_frac[a];
     }
-    o.hpsov_open = app->hw.hpsov_open;
-    o.start_valve_open = app->hw.start_valve_open;
+    /* the protections' own paths (decu_mon_evt): overspeed / ground
+     * over-temperature close the HP cock, a start abort dry-motors */
+    o.hpsov_open = app->hw.hpsov_open && !app->evt.hpsov_shut;
+    o.start_valve_open = app->hw.start_valve_open || app->evt.motor_on;
     o.ign_a_on = app->hw.ign_a_on || app->evt.ign_on; /* auto-relight (decu_mon_evt) */
     o.ign_b_on = app->hw.ign_b_on || app->evt.ign_on;
     o.ign_rh_on = app->hw.ign_rh_on;
@@ -343,7 +347,7 @@ static void acft_words(const decu_app_t *app, decu_acft_out_t *o)
     o->caut_sensor_fail = sv->sensor_fail;
     o->caut_lane_fail = !o->lane_a_ok || !o->lane_b_ok || sv->lane_fail;
     o->caut_tbt_dual_fail = (app->ip.m.tbt_lanes_ok == 0u) || sv->tbt_dual;
-    o->caut_n1_limit_reduced = o->caut_tbt_dual_fail;
+    o->caut_n1_limit_reduced = o->caut_tbt_dual_fail || ev->ot_reduced;
     o->caut_rh_inhibited = (app->lg.rh == DECU_RH_INHIBITED) || app->sens.rh_inhibit ||
                            app->act.rh_inhibit || app->comms.acft_safe;
     o->caut_rh_fail = (app->lg.rh == DECU_RH_EXTINGUISHED) || ev->caut_rh_fail;
@@ -449,6 +453,7 @@ decu_app_status_t decu_app_init(decu_app_t *app, const decu_config_t *cfg)
     app->evt_par.tbt_max_k = app->par.ctl.tbt_max_k;
     app->evt_par.tbt_start_max_k = app->par.ctl.tbt_start_max_k;
     app->evt_par.pla_min_rh_deg = app->par.ctl.pla_min_rh_deg;
+    app->evt_par.pla_idle_deg = app->par.ctl.pla_idle_deg;
     decu_fault_init(&app->fault); /* once per process: survives a DECU reset */
     decu_faultsvc_init(&app->faultsvc);
     decu_app_power_on(app);

@@ -47,6 +47,9 @@
 #define DECU_FAULT_EVT_OVERTEMP     0x030Au
 #define DECU_FAULT_EVT_RELIGHT      0x030Bu /* auto-relight started */
 #define DECU_FAULT_EVT_RH_NO_LIGHT  0x030Cu /* reheat light-up failed */
+#define DECU_FAULT_EVT_OS_SHUTOFF   0x030Du /* overspeed protection: HP shut-off valve closed */
+#define DECU_FAULT_EVT_OT_SEVERE    0x030Eu /* over-temperature stage 2 (ground: shut-down) */
+#define DECU_FAULT_EVT_DRY_MOTOR    0x030Fu /* ground start aborted: dry motoring */
 #define DECU_FAULT_COMMS_ENGINE_BUS 0x0501u /* no SIM_SYNC / sensor frames */
 #define DECU_FAULT_COMMS_ACFT_BUS   0x0502u /* no cockpit command */
 #define DECU_FAULT_COMMS_E2E        0x0503u /* E2E faults on one message over the limit */

@@ -65,6 +65,7 @@ typedef struct {
     float tbt_max_k;
     float tbt_start_max_k;
     float pla_min_rh_deg;
+    float pla_idle_deg;
 } decu_mon_evt_params_t;
 
 typedef enum {
@@ -81,7 +82,12 @@ typedef struct {
     float noz_open_frac; /* added to the nozzle demand */
     bool ign_on;         /* auto-relight igniters */
     bool rh_cancel;      /* reheat deselected for the logic */
-    bool fuel_cut;       /* master off for the logic (abort / overspeed) */
+    bool rh_off;         /* reheat deselected for the logic (rh_cancel or over-temperature) */
+    bool fuel_cut;       /* master off for the logic (abort / overspeed / shut-down) */
+    bool hpsov_shut;     /* HP shut-off valve closed on the bus whatever the logic says
+                            (overspeed protection, ground over-temperature shut-down) */
+    bool motor_on;       /* dry motoring: starter valve open after a ground start abort */
+    float wf_cap_kgps;   /* over-temperature reduced fuel limit, 0 = none */
     /* warnings */
     bool warn_surge;
     bool warn_flameout;
@@ -90,12 +96,18 @@ typedef struct {
     bool warn_n1_os;
     bool warn_n2_os;
     bool warn_overtemp;
+    bool ot_reduced; /* over-temperature stage 1: reduced-limit reversion */
+    bool ot_severe;  /* stage 2 */
     bool caut_rh_fail;
     /* state */
     decu_surge_state_t surge;
     float p3_hist[DECU_MON_P3_HIST];
     float tbt_hist[DECU_MON_P3_HIST];
     float wf_hist[DECU_MON_P3_HIST]; /* the laws' main fuel demand */
+    float pr_hist[DECU_MON_P3_HIST]; /* P3 / P1 */
+    float wfp3_0;                    /* the laws' WF/P3 at the trigger */
+    float n2_trig;                   /* N2 % at the trigger */
+    uint32_t p3_steps;               /* P3 drops classified as no event */
     uint32_t quiet_frames;           /* after a fuel cut by the laws */
     uint32_t p3_n;
     float p3_ref; /* at the trigger */
@@ -121,11 +133,21 @@ typedef struct {
     uint32_t rh_n;
     uint32_t buzz_frames;
     uint32_t ot_frames;
+    uint32_t ot2_frames;
+    bool ot_shutdown;
     uint32_t os1_frames;
     uint32_t os2_frames;
-    uint32_t runaway_frames;
+    uint32_t cut1_frames;
+    uint32_t cut2_frames;
     bool os_dip;
+    bool os_shutoff; /* overspeed stage 2 latched (until master off) */
+    uint32_t os_spool; /* 1 or 2: the spool that tripped it */
     uint32_t hot_frames;
+    float hs_tbt1; /* TBT 1 and 2 frames ago (hot-start slope) */
+    float hs_tbt2;
+    uint32_t hs_n;
+    float hot_tbt_k; /* TBT at the hot-start detection */
+    uint32_t motor_frames;
     uint32_t start_frames;
     float start_n2;
     decu_rh_state_t rh_prev;
@@ -138,11 +160,21 @@ typedef struct {
     uint32_t extinctions;
 } decu_mon_evt_t;
 
+/* Which inputs are the sensors' own (not synthesised by a reversion): the
+ * surge classifier needs a measured P3, the overspeed protection runs on
+ * measured speeds only (a speed synthesised from the other spool cannot
+ * show that spool's runaway). */
+typedef struct {
+    bool p3;
+    bool n1;
+    bool n2;
+} decu_mon_evt_measured_t;
+
 void decu_mon_evt_init(decu_mon_evt_t *e);
-/* One 140 Hz step.  P3_MEASURED: P3 is the sensor's (not synthesised);
- * WF_DEM_KGPS: the laws' main fuel demand. */
+/* One 140 Hz step.  MEAS: the measured inputs; WF_DEM_KGPS: the laws' main
+ * fuel demand. */
 void decu_mon_evt_step(decu_mon_evt_t *e, const decu_mon_evt_params_t *p, const decu_meas_t *m,
-                       bool p3_measured, float wf_dem_kgps, const decu_logic_t *lg,
+                       const decu_mon_evt_measured_t *meas, float wf_dem_kgps, const decu_logic_t *lg,
                        const decu_cmd_t *c, float alt_m, decu_fault_t *f, uint32_t frame,
                        const decu_fault_freeze_t *ff);
 

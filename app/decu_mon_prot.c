@@ -26,6 +26,11 @@ void decu_mon_prot_step(decu_mon_prot_t *p, const decu_demands_t *d, const decu_
     if (a->fail[DECU_ACT_MMV] != (uint8_t)DECU_ACTF_NONE) {
         p->d.wf_dem_kgps = decu_tab_lookup(&hp->mmv_cal, a->hold_frac[DECU_ACT_MMV]);
     }
+    /* over-temperature: the reduced fuel limit, over a held metering valve
+     * too (a slow valve still moves: the turbine comes first) */
+    if ((e->wf_cap_kgps > 0.0f) && (p->d.wf_dem_kgps > e->wf_cap_kgps)) {
+        p->d.wf_dem_kgps = e->wf_cap_kgps;
+    }
     if (a->fail[DECU_ACT_VIGV] != (uint8_t)DECU_ACTF_NONE) {
         p->d.vigv_dem_frac = a->hold_frac[DECU_ACT_VIGV];
     }

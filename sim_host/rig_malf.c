@@ -56,6 +56,7 @@ typedef enum {
     K_BUS_FCS,
     K_START_FUEL,
     K_START_VALVE,
+    K_ACT_MMV_RUNAWAY,
 } kind_t;
 
 typedef struct {
@@ -356,6 +357,13 @@ static const entry_t k_fixed[] = {
       "instructor clear (the air-starter valve stuck shut: no starter air, no ground start; "
       "a windmill relight still works)"},
      K_START_VALVE, -1, -1, NOPAR, false, false},
+    {{"mmv_runaway", "actuator",
+      "ma mA 0.1..10 (10): torque-motor current the failed driver holds, whatever the DECU "
+      "commands (10 = rated: hard over, the metering valve runs fully open at its full rate; "
+      "less opens it slower)", false,
+      "instructor clear (the DECU's current drives the metering valve again); the DECU's "
+      "overspeed protection shuts the HP cock"},
+     K_ACT_MMV_RUNAWAY, -1, -1, P1("ma", "mA", 0.1, 10.0, 10.0, 0.0), false, false},
     /* clang-format on */
 };
 #define N_FIXED (sizeof k_fixed / sizeof k_fixed[0])
@@ -809,6 +817,9 @@ static void apply(rig_t *rig, int ei, const entry_t *x, const double *v, double 
         break;
     case K_START_VALVE:
         pm->start_valve_fail = on;
+        break;
+    case K_ACT_MMV_RUNAWAY:
+        pm->mmv_runaway_ma = on ? v[0] : 0.0;
         break;
     default:
         break;

@@ -566,7 +566,10 @@ int rig_plant_step(rig_plant_t *p, uint64_t k, const rig_plant_cmd_t *cmd, char 
     p->mfmu_p.start_fn_kgps_rpa =
         p->start_fn_nom * ((p->malf.start_fuel_factor > 0.0) ? p->malf.start_fuel_factor : 1.0);
     /* actuators, 140 Hz */
-    mdl_mfmu_in_t mi = {.i_mmv_ma = cmd->i_mmv_ma,
+    /* malfunction: the metering-valve driver runs away (hard over): the
+     * torque motor gets the failed driver's current, not the DECU's */
+    const double i_mmv = (p->malf.mmv_runaway_ma > 0.0) ? p->malf.mmv_runaway_ma : cmd->i_mmv_ma;
+    mdl_mfmu_in_t mi = {.i_mmv_ma = i_mmv,
                         .hpsov_open = cmd->hpsov_open ? 1 : 0,
                         .start_open = (cmd->hpsov_open && (cmd->ign_a_on || cmd->ign_b_on)) ? 1 : 0,
                         .shutdown = cmd->lp_pump_on ? 0 : 1,

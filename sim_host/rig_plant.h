@@ -95,6 +95,8 @@ typedef struct {
     double rh_screech_amp, rh_screech_hz;
     double start_fuel_factor; /* start-fuel orifice flow factor (0 nominal): rich start */
     bool start_valve_fail;    /* air-starter valve stuck shut: no starter air */
+    double mmv_runaway_ma;    /* metering-valve driver failed: this torque-motor current
+                                 (mA, > 0 opening) instead of the DECU's (0 nominal) */
     mdl_oil_malf_t oil;
     bool hyd_pump_fail;
     mdl_vib_malf_t vib;

@@ -106,11 +106,18 @@ def rh_cancel_action(r, f):
 
 
 def abort_action(r, f):
-    after = r[f + 70:]
-    if any(int(float(x["discretes"])) & 2 for x in after):
-        return "start valve still open after the abort"
-    if any(x["eng_state"] in ("1", "2", "3") for x in after[-10:]):
-        return "engine state still starting/running at the end"
+    # fuel and ignition off; the starter kept on 30 s (dry motoring), then off
+    after = r[f + 3:]
+    if any(int(float(x["discretes"])) & (1 | IGN) for x in after):
+        return "HP shut-off valve or igniters on after the abort"
+    mot = [i for i in range(f, len(r)) if int(float(r[i]["discretes"])) & 2]
+    if not mot or not 29.5 <= (mot[-1] - f) / 140.0 <= 30.5:
+        return "no 30 s dry motoring after the abort (start valve %s)" % (
+            "never open" if not mot else "open %.1f s" % ((mot[-1] - f) / 140.0))
+    if any(int(float(x["discretes"])) & 2 for x in r[mot[-1] + 1:]):
+        return "start valve open again after the dry motoring"
+    if any(x["eng_state"] in ("1", "2", "3") for x in after):
+        return "engine state starting/running after the abort"
     return None
 
 
@@ -131,7 +138,7 @@ case("stall", "locked stall", 280, 0.6, B_SURGE, [0x0303], stall_action)
 case("flameout", "flame-out", 280, 0.05, B_FLAMEOUT, [0x0302, 0x030B], relight_action)
 case("buzz", "reheat buzz", 280, 0.5, B_RH_FAIL, [0x0304], rh_cancel_action)
 case("screech", "reheat buzz", 280, 0.5, B_RH_FAIL, [0x0304], rh_cancel_action)
-case("hung_start", "hung start", 140, 40.0, B_HUNG, [0x0306], abort_action, running=False)
+case("hung_start", "hung start", 140, 40.0, B_HUNG, [0x0306, 0x030F], abort_action, running=False)
 case("noz_jam", "actuator NOZ jammed", 140, 2.5, B_ACT, [0x0421], held("noz_dem"))
 case("vigv_jam", "actuator VIGV jammed", 140, 2.5, B_ACT, [0x0419], held("vigv_dem"))
 case("mmv_jam", "actuator MMV jammed", 140, 2.5, B_ACT, [0x0401], held("mmv_dem"))

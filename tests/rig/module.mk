@@ -27,6 +27,7 @@ BENCHES += tests/rig/bench_rig.sh
 $(eval $(call program,mon_client,tests/rig/mon_client.c,$(HAL_LIB) pssm_can_rig,-lm,))
 SCRIPT_TESTS += tests/rig/test_rig_mon_sensors.sh
 SCRIPT_TESTS += tests/rig/test_rig_mon_events.sh
+SCRIPT_TESTS += tests/rig/test_rig_mon_prot.sh
 SCRIPT_TESTS += tests/rig/test_rig_mon_fig78.sh
 SCRIPT_TESTS += tests/rig/test_rig_mon_comms.sh
 SCRIPT_TESTS += tests/rig/test_rig_mon_fuzz.sh

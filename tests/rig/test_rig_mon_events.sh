@@ -8,7 +8,7 @@
 #   flameout    flameout at 2 s, same point
 #   buzz        rh_buzz at 2 s, 10000 ft Mach 1.0, max reheat
 #   screech     rh_screech at 2 s, same point
-#   hung_start  starter_weak factor 0.3 at 0.5 s, start at 1 s, SLS
+#   hung_start  starter_weak factor 0.3 at 0.5 s, start at 1 s, SLS (abort, 30 s dry motoring)
 #   noz_jam     noz_jam at 1 s, PLA 110 -> 75 at 2 s, 10000 ft Mach 1.0
 #   vigv_jam    vigv_jam at 1 s, PLA 75 -> 40 at 2 s, 3000 m Mach 0.6
 #   mmv_jam     mmv_jam at 1 s, PLA 75 -> 60 at 2 s
@@ -35,7 +35,7 @@ run stall 6 3000 0.6 running 75 '' '{ t_s = 2.0; name = "hpc_stall"; }'
 run flameout 6 3000 0.6 running 75 '' '{ t_s = 2.0; name = "flameout"; }'
 run buzz 6 3048 1.0 running 110 '' '{ t_s = 2.0; name = "rh_buzz"; }'
 run screech 6 3048 1.0 running 110 '' '{ t_s = 2.0; name = "rh_screech"; }'
-run hung_start 40 0 0.0 windmill 0 '{ t_s = 1.0; master = true; start = true; pla_deg = 20.0; }' \
+run hung_start 62 0 0.0 windmill 0 '{ t_s = 1.0; master = true; start = true; pla_deg = 20.0; }' \
     '{ t_s = 0.5; name = "starter_weak"; args = "factor=0.3"; }'
 run noz_jam 6 3048 1.0 running 110 '{ t_s = 2.0; pla_deg = 75.0; }' '{ t_s = 1.0; name = "noz_jam"; }'
 run vigv_jam 6 3000 0.6 running 75 '{ t_s = 2.0; pla_deg = 40.0; }' '{ t_s = 1.0; name = "vigv_jam"; }'
