@@ -125,9 +125,8 @@ static void task_mon_evt(void *ctx, uint64_t k)
     }
     const decu_mon_evt_measured_t meas = {!app->sens.p3_synth, !app->sens.n1_synth,
                                           !app->sens.n2_synth};
-    decu_mon_evt_step(&app->evt, &app->evt_par, &app->ip.m, &meas,
-                      app->ctl.d.wf_dem_kgps, &app->lg, &app->cmd, app->acft.in.alt_m, &app->fault,
-                      (uint32_t)k, &app->ff);
+    decu_mon_evt_step(&app->evt, &app->evt_par, &app->ip.m, &meas, app->ctl.d.wf_dem_kgps, &app->lg,
+                      &app->cmd, app->acft.in.alt_m, &app->fault, (uint32_t)k, &app->ff);
     /* the monitors' requests on what the logic sees */
     if (app->evt.rh_off || app->sens.rh_inhibit || app->act.rh_inhibit) {
         app->cmd.reheat_enable = false;

@@ -49,7 +49,7 @@
 #define EVT_OS_FACTOR     0.60f
 #define EVT_STALL_SAMPLES 21u /* 0.3 s of 70 Hz samples */
 #define EVT_DIP_FACTOR    0.70f
-#define EVT_FUEL_ON_FRAC  0.80f /* flame-out: the laws' WF/P3 still >= 80 % of the trigger's */
+#define EVT_FUEL_ON_FRAC  0.80f  /* flame-out: the laws' WF/P3 still >= 80 % of the trigger's */
 #define EVT_TBT_COLD_K    600.0f /* the pyrometer's reading of a cold turbine */
 #define EVT_LOCK_FACTOR   0.55f
 #define EVT_NOZ_OPEN      0.10f
@@ -148,7 +148,10 @@ static void surge_step(decu_mon_evt_t *e, const decu_meas_t *m, bool p3_ok, floa
      * Mach step, the instructor's `set fc`) moves P1 and P3 together, an
      * engine event drops P3 alone */
     const float p1 = m->p1_pa.v;
-    const float pr = (p1 > 1000.0f) ? (p3 / p1) : 0.0f;
+    float pr = 0.0f;
+    if (p1 > 1000.0f) {
+        pr = p3 / p1;
+    }
     const bool pr_drop = (pr > 0.0f) && (pr < (EVT_TRIGGER_FRAC * pr_ref_of(e)));
     /* Cause or reaction: WF/P3 now against 16 frames ago.  The DECU cut the
      * fuel first (deceleration, reheat off, a limiter): WF/P3 falls, and P3
@@ -214,7 +217,8 @@ static void surge_step(decu_mon_evt_t *e, const decu_meas_t *m, bool p3_ok, floa
          * by the laws: a fuel cut cools the turbine too); without a rebound
          * at the end of the window also TBT down and N2 decaying, else the
          * drop was no engine event */
-        const bool fuel_on = (p3 > 1000.0f) && ((wf_dem_kgps / p3) >= (EVT_FUEL_ON_FRAC * e->wfp3_0));
+        const bool fuel_on =
+            (p3 > 1000.0f) && ((wf_dem_kgps / p3) >= (EVT_FUEL_ON_FRAC * e->wfp3_0));
         /* TBT down by 150 K at once (100 K at the end of the window); near
          * idle (below 800 K) three quarters (a half) of the way to the
          * pyrometer's cold reading (600 K), all it can fall there */
@@ -400,8 +404,8 @@ static void reheat_step(decu_mon_evt_t *e, const decu_mon_evt_params_t *p, const
  * start, impending or exceeded, and hung start: the start aborted (fuel and
  * ignition off: the logic sees master off) and the engine dry-motored. */
 static void start_step(decu_mon_evt_t *e, const decu_mon_evt_params_t *p, const decu_meas_t *m,
-                       const decu_logic_t *lg, const decu_cmd_t *c, decu_fault_t *f,
-                       uint32_t frame, const decu_fault_freeze_t *ff)
+                       const decu_logic_t *lg, const decu_cmd_t *c, decu_fault_t *f, uint32_t frame,
+                       const decu_fault_freeze_t *ff)
 {
     const bool starting = (lg->eng == DECU_ENG_LIGHTOFF) || (lg->eng == DECU_ENG_ACCEL_IDLE) ||
                           (lg->eng == DECU_ENG_CRANKING);
@@ -470,9 +474,9 @@ static void start_step(decu_mon_evt_t *e, const decu_mon_evt_params_t *p, const 
  * (limit + 6 % for 3 frames) the independent protection: the HP shut-off
  * valve closed directly (not through the metering valve or the logic) and
  * master off for the logic, latched until the pilot's master off. */
-static void overspeed_step(decu_mon_evt_t *e, const decu_mon_evt_params_t *p,
-                           const decu_meas_t *m, const decu_mon_evt_measured_t *meas,
-                           decu_fault_t *f, uint32_t frame, const decu_fault_freeze_t *ff)
+static void overspeed_step(decu_mon_evt_t *e, const decu_mon_evt_params_t *p, const decu_meas_t *m,
+                           const decu_mon_evt_measured_t *meas, decu_fault_t *f, uint32_t frame,
+                           const decu_fault_freeze_t *ff)
 {
     const bool n1_ok = m->n1_rpm.ok && meas->n1;
     const bool n2_ok = m->n2_rpm.ok && meas->n2;
@@ -503,9 +507,13 @@ static void overspeed_step(decu_mon_evt_t *e, const decu_mon_evt_params_t *p,
         ((e->cut1_frames >= EVT_OS_FRAMES) || (e->cut2_frames >= EVT_OS_FRAMES))) {
         e->os_shutoff = true;
         e->fuel_cut = true;
-        e->os_spool = (e->cut2_frames >= EVT_OS_FRAMES) ? 2u : 1u;
-        record(f, (e->os_spool == 2u) ? DECU_FAULT_EVT_N2_OVERSPEED : DECU_FAULT_EVT_N1_OVERSPEED,
-               frame, ff, (e->os_spool == 2u) ? "N2 overspeed" : "N1 overspeed");
+        if (e->cut2_frames >= EVT_OS_FRAMES) {
+            e->os_spool = 2u;
+            record(f, DECU_FAULT_EVT_N2_OVERSPEED, frame, ff, "N2 overspeed");
+        } else {
+            e->os_spool = 1u;
+            record(f, DECU_FAULT_EVT_N1_OVERSPEED, frame, ff, "N1 overspeed");
+        }
         record(f, DECU_FAULT_EVT_OS_SHUTOFF, frame, ff,
                "overspeed protection: HP shut-off valve closed");
     }
@@ -574,9 +582,9 @@ static void protect_step(decu_mon_evt_t *e, const decu_mon_evt_params_t *p, cons
 }
 
 void decu_mon_evt_step(decu_mon_evt_t *e, const decu_mon_evt_params_t *p, const decu_meas_t *m,
-                       const decu_mon_evt_measured_t *meas, float wf_dem_kgps, const decu_logic_t *lg,
-                       const decu_cmd_t *c, float alt_m, decu_fault_t *f, uint32_t frame,
-                       const decu_fault_freeze_t *ff)
+                       const decu_mon_evt_measured_t *meas, float wf_dem_kgps,
+                       const decu_logic_t *lg, const decu_cmd_t *c, float alt_m, decu_fault_t *f,
+                       uint32_t frame, const decu_fault_freeze_t *ff)
 {
     e->frames++;
     surge_step(e, m, m->p3_pa.ok && meas->p3, wf_dem_kgps, lg, c, alt_m, f, frame, ff);

@@ -140,7 +140,7 @@ typedef struct {
     uint32_t cut1_frames;
     uint32_t cut2_frames;
     bool os_dip;
-    bool os_shutoff; /* overspeed stage 2 latched (until master off) */
+    bool os_shutoff;   /* overspeed stage 2 latched (until master off) */
     uint32_t os_spool; /* 1 or 2: the spool that tripped it */
     uint32_t hot_frames;
     float hs_tbt1; /* TBT 1 and 2 frames ago (hot-start slope) */
@@ -174,8 +174,8 @@ void decu_mon_evt_init(decu_mon_evt_t *e);
 /* One 140 Hz step.  MEAS: the measured inputs; WF_DEM_KGPS: the laws' main
  * fuel demand. */
 void decu_mon_evt_step(decu_mon_evt_t *e, const decu_mon_evt_params_t *p, const decu_meas_t *m,
-                       const decu_mon_evt_measured_t *meas, float wf_dem_kgps, const decu_logic_t *lg,
-                       const decu_cmd_t *c, float alt_m, decu_fault_t *f, uint32_t frame,
-                       const decu_fault_freeze_t *ff);
+                       const decu_mon_evt_measured_t *meas, float wf_dem_kgps,
+                       const decu_logic_t *lg, const decu_cmd_t *c, float alt_m, decu_fault_t *f,
+                       uint32_t frame, const decu_fault_freeze_t *ff);
 
 #endif /* DECU_MON_EVT_H */
