@@ -150,9 +150,14 @@ def overtemp(n, ground):
         # the limiter was in control (TBT, then the deceleration floor it drove
         # the demand to) and could not hold TBT: the valve does not follow
         c.check(any(x["limiter"] == "3" for x in r[140:f1]), "TBT limiter never selected before the detection")
-        cap = 0.85 * f_(r[f1], "wf_dem_kgps") + 1e-4
+        # the reduced limit (85 % of the laws' demand, the TBT limiter's)
+        # overrides the hold of the failed (slow) metering valve: the demand
+        # the loops get falls to a third and stays there
+        d0 = f_(r[f1], "wf_dem_kgps")
         end = len(r) if not ground else f1 + 100
-        c.check(all(f_(x, "wf_dem_kgps") <= cap for x in r[f1 + 3:end]), "fuel demand above the reduced limit %.3f kg/s" % cap)
+        dmax = max(f_(x, "wf_dem_kgps") for x in r[f1 + 3:end])
+        c.notes.append("fuel demand %.3f -> %.3f kg/s" % (d0, dmax))
+        c.check(dmax < 0.35 * d0, "fuel demand %.3f kg/s after the detection, not below a third of %.3f" % (dmax, d0))
         w = [int(float(x["decu_warn"])) for x in r[f1:f1 + 30]]
         c.check(any(v & B_N1_RED for v in w), "caut_n1_limit_reduced not set")
         if not ground:
