@@ -40,12 +40,24 @@
  * Reheat extinction (the logic's EXTINGUISHED from LIT): recorded (a
  *   light-up that failed is recorded as its own code); reheat fuel is
  *   already zero and it relights only through a new arming (paper Fig. 7).
+ * Flight-condition changes: the trigger needs P3/P1 to drop as well (an
+ *   altitude or Mach step moves P1 with P3); a flame-out needs TBT falling
+ *   with the laws' WF/P3 held (a fuel cut by the laws cools the turbine
+ *   too); no rebound with TBT and N2 held is no event.
  * Ground start (weight on wheels, CRANKING / LIGHTOFF / ACCEL_IDLE): hot
- *   start = TBT above the start limit + 50 K for 0.3 s; hung start = N2 up
- *   by less than 1 % in 8 s (cranking or accelerating): start aborted (fuel cut: the logic sees
- * master off) until the pilot switches master off. Overspeed: N1 or N2 above its limit + 4 % for 3
- * frames: fuel cut (the overspeed protection), until master off.  Over-temperature: TBT above the
- * limit + 60 K for 0.5 s: warning and record (the TBT limiter acts). */
+ *   start = TBT above the start limit for 2 frames, or above the start limit
+ *   - 150 K with TBT 50 ms ahead above the start limit + 50 K (impending);
+ *   hung start = N2 up by less than 1 % in 8 s: start aborted (fuel and
+ *   ignition off: the logic sees master off until the pilot's master off),
+ *   then 30 s dry motoring (start valve held open on the bus).
+ * Overspeed: N1 or N2 above its limit + 4 % for 3 frames: fuel dip to 60 %
+ *   and warning; above the limit + 7.5 % for 3 frames (measured speeds
+ *   only): the HP shut-off valve closed on the bus and master off for the
+ *   logic, latched until master off (no auto-relight).
+ * Over-temperature (engine running): TBT above the limit + 30 K for 0.5 s:
+ *   reheat cancelled and the main fuel limited to 85 % of the laws' demand
+ *   (until PLA idle or master off); above the limit + 100 K for 1 s: on the
+ *   ground a shut-down, in flight a warning (docs/monitoring.md). */
 #ifndef DECU_MON_EVT_H
 #define DECU_MON_EVT_H
 
