@@ -16,9 +16,13 @@ SCRIPT_TESTS += tests/rig/test_rig_uxbus.sh
 SCRIPT_TESTS += tests/rig/test_rig_load.sh
 SCRIPT_TESTS += tests/rig/test_rig_accept.sh
 SCRIPT_TESTS += tests/rig/test_rig_start_slam.sh
+# The closed loop with the DECU image and the rig under ASan + UBSan (SAN=1 build).
+SCRIPT_TESTS += tests/rig/test_rig_san.sh
 SCRIPT_TESTS += tests/rig/test_rig_reheat.sh
 SCRIPT_TESTS += tests/rig/test_rig_vcan.sh
 SCRIPT_TESTS += tests/rig/test_decu_realtime.sh
+# SIGTERM: clean stop with the report while waiting for SYNC, in real time, mid-run.
+SCRIPT_TESTS += tests/rig/test_decu_sigterm.sh
 SCRIPT_TESTS += tests/rig/test_rig_qs_realtime.sh
 # Scripted stand-in DECU for the rig's own bus tests (not a controller).
 $(eval $(call program,rig_test_decu,tests/rig/rig_test_decu.c,$(HAL_LIB) pssm_can_rig,-lm,))
