@@ -49,7 +49,11 @@ run_pair() {
     local name=$1 decu=$2 rig=$3 scen=$4 fuzz=${5:-} o=$OUT/$1 rc=0 drc=0 f1 f2 r d1
     mkdir -p "$o"
     export PSSM_UXBUS_NAMESPACE="rigsan$$$name"
-    "$decu" --engine-bus e1 --aircraft-bus ac --engine 1 --sync-timeout 100 --watchdog 20000 \
+    # sync timeout 2 s: a timeout (the rig stalled behind a loaded machine)
+    # sends DECU1_STATUS with sync_ok 0, a wall-clock frame the comparison
+    # with the plain run would see; the rig waits 5 s for the box's
+    # announcement, which the box repeats after each timeout
+    "$decu" --engine-bus e1 --aircraft-bus ac --engine 1 --sync-timeout 2000 --watchdog 20000 \
         >"$o/decu1.txt" 2>&1 &
     d1=$!
     "$rig" --scenario "$scen" --engine-bus e1 --aircraft-bus ac --out "$o" --quiet >"$o/rig.txt" 2>&1 &
