@@ -4,9 +4,6 @@
 #include <math.h>
 #include <string.h>
 
-/* The candidate of a loop that proposes nothing in a min-selection. */
-#define DECU_CTL_INACTIVE_KGPS 1.0e6f
-
 const char *decu_ctl_limiter_name(decu_limiter_t l)
 {
     static const char *const names[DECU_LIM_N] = {
@@ -63,12 +60,8 @@ float decu_ctl_pi_candidate(float wf, float e, float e_prev, float kp, float ki,
     return wf + (kp * (e - e_prev)) + (ki * e * dt_s);
 }
 
-float decu_ctl_select(const float cand[DECU_LOOP_N], float wf_acc, float wf_dec, float wf_min,
-                      float wf_max, decu_limiter_t *lim)
+uint32_t decu_ctl_select_loop(const float cand[DECU_LOOP_N])
 {
-    static const decu_limiter_t k_lim[DECU_LOOP_N] = {
-        DECU_LIM_NONE, DECU_LIM_N1, DECU_LIM_N2, DECU_LIM_TBT, DECU_LIM_P3, DECU_LIM_IDLE_GOV,
-    };
     uint32_t sel = (uint32_t)DECU_LOOP_N1C;
     float wf = cand[DECU_LOOP_N1C];
     for (uint32_t i = (uint32_t)DECU_LOOP_N1MAX; i <= (uint32_t)DECU_LOOP_P3; i++) {
@@ -77,11 +70,21 @@ float decu_ctl_select(const float cand[DECU_LOOP_N], float wf_acc, float wf_dec,
             sel = i;
         }
     }
-    decu_limiter_t l = k_lim[sel];
     if (cand[DECU_LOOP_IDLE] > wf) {
-        wf = cand[DECU_LOOP_IDLE];
-        l = DECU_LIM_IDLE_GOV;
+        sel = (uint32_t)DECU_LOOP_IDLE;
     }
+    return sel;
+}
+
+float decu_ctl_select(const float cand[DECU_LOOP_N], float wf_acc, float wf_dec, float wf_min,
+                      float wf_max, decu_limiter_t *lim)
+{
+    static const decu_limiter_t k_lim[DECU_LOOP_N] = {
+        DECU_LIM_NONE, DECU_LIM_N1, DECU_LIM_N2, DECU_LIM_TBT, DECU_LIM_P3, DECU_LIM_IDLE_GOV,
+    };
+    const uint32_t sel = decu_ctl_select_loop(cand);
+    float wf = cand[sel];
+    decu_limiter_t l = k_lim[sel];
     if (wf > wf_acc) {
         wf = wf_acc;
         l = DECU_LIM_ACCEL;
@@ -117,17 +120,50 @@ static void loop_errors(const decu_ctl_params_t *p, const decu_meas_t *m, const 
     e[DECU_LOOP_IDLE] = lg->idle_n2_pct - m->n2_pct;
 }
 
+/* The proportional part of loop i's candidate (kg/s, gains already times
+ * s): kp e inside the loop's band; beyond it the part grows band_slope times
+ * faster, so a limiter far from its limit (or the idle governor far above
+ * idle) never wins, and one coming towards its band takes over where its
+ * candidate crosses the winner's, continuously (a hard on/off gate would
+ * make the candidate jump from "nothing" to the shared integrator plus
+ * kp band at the band edge). */
+static float loop_p_part(const decu_ctl_params_t *p, uint32_t i, float e, float kp)
+{
+    const float band[DECU_LOOP_N] = {0.0f,          p->n1max_band_pct, p->n2max_band_pct,
+                                     p->tbt_band_k, p->p3_band_pa,     p->idle_band_pct};
+    float x = e;
+    if ((i >= (uint32_t)DECU_LOOP_N1MAX) && (i <= (uint32_t)DECU_LOOP_P3) && (e > band[i])) {
+        x = band[i] + (p->band_slope * (e - band[i])); /* far below its limit */
+    } else if ((i == (uint32_t)DECU_LOOP_IDLE) && (e < -band[i])) {
+        x = -band[i] + (p->band_slope * (e + band[i])); /* far above idle */
+    } else {
+        /* inside the band (and the N1c loop): the PI */
+    }
+    return kp * x;
+}
+
+/*
+ * Fuel: min/max selection of position-form PI candidates around one shared
+ * integrator, WF = I + P_j with I integrating the winner's ki e.  Every
+ * candidate is cand_i = I + P_i + ki_i e_i dt; after the selection (and the
+ * fuel limits) I = WF - P_j of the loop that won the selection, so under a
+ * clamp I tracks the clamp (no wind-up) and a hand-over between loops is
+ * continuous (both candidates equal there).  Why not the velocity form
+ * WF + kp (e - e_prev) + ki e dt of every loop: with two loops near their
+ * set points (N2 within the idle band at a PLA where the N1c loop governs)
+ * the selection picks, every frame, the larger (smaller) of two noisy
+ * proportional increments and adds it to WF, which rectifies the speed
+ * probes' quantisation noise into a drift that only a standing loop error
+ * can balance: 3 km Mach 1.2 PLA 40 settled N1 +0.6..0.8 %, FN +6..8 % over
+ * the steady-state mode on the idle governor.  Here the proportional noise
+ * is not accumulated.  The first step after a (re)start (quick start, the
+ * start schedule, light-off) continues the last WF: cand_i = WF + ki e dt.
+ */
 static void fuel_law(decu_ctl_t *c, const decu_ctl_params_t *p, const decu_meas_t *m,
                      const decu_logic_t *lg, float dt_s)
 {
     float e[DECU_LOOP_N];
     loop_errors(p, m, lg, c->d.n1c_dem_pct, e);
-    if (!c->e_valid) {
-        for (uint32_t i = 0u; i < (uint32_t)DECU_LOOP_N; i++) {
-            c->e_prev[i] = e[i];
-        }
-        c->e_valid = true;
-    }
     /* corrected-flow scaling of every gain; the LP loop's Kp also grows with
      * the LP lag at low inlet pressure (fc, docs/schedules.md) */
     const float fc = (p->gain_fc.n == 0u) ? 1.0f : decu_tab_lookup(&p->gain_fc, m->delta1);
@@ -140,47 +176,53 @@ static void fuel_law(decu_ctl_t *c, const decu_ctl_params_t *p, const decu_meas_
     g[DECU_LOOP_TBT] = p->tbt;
     g[DECU_LOOP_P3] = p->p3;
     g[DECU_LOOP_IDLE] = p->idle;
+    const bool start = lg->fuel == DECU_FUEL_START;
+    const bool first = !c->e_valid;
+    const float wf_int = c->wf_kgps - c->wf_p_kgps; /* the shared integrator */
+    float pp[DECU_LOOP_N];
     float cand[DECU_LOOP_N];
     for (uint32_t i = 0u; i < (uint32_t)DECU_LOOP_N; i++) {
-        cand[i] =
-            decu_ctl_pi_candidate(c->wf_kgps, e[i], c->e_prev[i], s * g[i].kp, s * g[i].ki, dt_s);
-        c->e_prev[i] = e[i];
-    }
-    /* The idle governor is a floor (max-selected): above idle by more than
-     * its band it proposes nothing, else its candidate, close to WF, would
-     * slow every deceleration the min-selected loops ask for. */
-    if (e[DECU_LOOP_IDLE] < -p->idle_band_pct) {
-        cand[DECU_LOOP_IDLE] = 0.0f;
-    }
-    /* Likewise a maximum limiter far below its limit. */
-    const float band[DECU_LOOP_N] = {0.0f,          p->n1max_band_pct, p->n2max_band_pct,
-                                     p->tbt_band_k, p->p3_band_pa,     0.0f};
-    for (uint32_t i = (uint32_t)DECU_LOOP_N1MAX; i <= (uint32_t)DECU_LOOP_P3; i++) {
-        if (e[i] > band[i]) {
-            cand[i] = DECU_CTL_INACTIVE_KGPS;
+        pp[i] = loop_p_part(p, i, e[i], s * g[i].kp);
+        const float ki_term = s * g[i].ki * e[i] * dt_s;
+        if (first) {
+            /* continue WF; a loop beyond its band still proposes nothing near it */
+            const float pb = pp[i] - (s * g[i].kp * e[i]);
+            cand[i] = c->wf_kgps + pb + ki_term;
+        } else {
+            cand[i] = wf_int + pp[i] + ki_term;
         }
     }
     const float p3 = m->p3_pa.v;
     float wf_acc = decu_tab_lookup(&p->wfp3_accel, m->n2c_pct) * p3;
     float wf_dec = decu_tab_lookup(&p->wfp3_decel, m->n2c_pct) * p3;
     float wf_min = p->wf_min_kgps * s;
-    if (lg->fuel == DECU_FUEL_START) {
-        /* start: the idle governor is the set-point loop; fuel ramps from
-         * the light-off flow under the start WF/P3 schedule */
+    if (start) {
+        /* start: the idle governor is the set-point loop (integral only); fuel
+         * ramps from the light-off flow under the start WF/P3 schedule; the
+         * start candidates have no proportional part */
         cand[DECU_LOOP_N1C] =
             decu_ctl_pi_candidate(c->wf_kgps, e[DECU_LOOP_IDLE], 0.0f, 0.0f, s * p->idle.ki, dt_s);
+        pp[DECU_LOOP_N1C] = 0.0f;
         cand[DECU_LOOP_IDLE] = 0.0f;
+        pp[DECU_LOOP_IDLE] = 0.0f;
         cand[DECU_LOOP_P3] = c->wf_kgps + (p->start_ramp_kgps2 * dt_s);
+        pp[DECU_LOOP_P3] = 0.0f;
         if (m->tbt_k.ok) {
             cand[DECU_LOOP_TBT] = decu_ctl_pi_candidate(c->wf_kgps, p->tbt_start_max_k - m->tbt_k.v,
                                                         0.0f, 0.0f, s * p->tbt.ki, dt_s);
+            pp[DECU_LOOP_TBT] = 0.0f;
         }
         wf_acc = decu_tab_lookup(&p->wfp3_start, m->n2_pct) * p3;
         wf_dec = 0.0f;
         wf_min = p->wf_lightoff_kgps;
     }
     decu_limiter_t lim = DECU_LIM_NONE;
+    const uint32_t j = decu_ctl_select_loop(cand);
     c->wf_kgps = decu_ctl_select(cand, wf_acc, wf_dec, wf_min, p->wf_max_kgps, &lim);
+    /* I = WF - P_j: the integrator tracks a clamp; in the start the
+     * candidates continue WF, and the first RUN step starts afresh */
+    c->wf_p_kgps = (first && start) ? 0.0f : pp[j];
+    c->e_valid = !start;
     c->d.limiter = lim;
 }
 

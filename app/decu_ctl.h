@@ -1,10 +1,12 @@
 /* DECU control laws (70 Hz, single precision, bounded: no double, libm
  * sqrtf only, every output saturated).
  *
- * Fuel: one shared fuel-flow state WF (kg/s) and one velocity-form PI per
- * loop, so the min/max selection needs no separate anti-windup: every loop
- * proposes WF + kp (e - e_prev) + ki e dt from the SELECTED WF of the last
- * step, and a loop that is not selected cannot wind up.
+ * Fuel: position-form PI candidates around one shared integrator I: every
+ * loop proposes I + P_i + ki e dt (P_i = kp e inside the loop's band, steeper
+ * beyond it); the selected loop's candidate is WF and I = WF - P_j after the
+ * fuel limits, so the integrator tracks a clamp (no wind-up) and integrates
+ * only the winner's error (the velocity form used before rectified the
+ * probes' noise in the selection: decu_ctl.c fuel_law).
  *   WF_sp  = min(N1c set-point PI, N1 max, N2 max, TBT max, P3 max)
  *   WF     = max(WF_sp, idle governor on N2)
  *   WF     = min(WF, (WF/P3)_accel(N2c) * P3)     acceleration limiter
@@ -92,6 +94,7 @@ typedef struct {
     float n2max_band_pct;
     float tbt_band_k;
     float p3_band_pa;
+    float band_slope; /* beyond its band a loop's proportional part grows this many times faster */
     /* fuel limits */
     decu_tab_t wfp3_accel; /* N2c % -> WF/P3 max, kg/s per Pa */
     decu_tab_t wfp3_decel; /* N2c % -> WF/P3 min (lean floor) */
@@ -152,8 +155,8 @@ typedef struct {
 typedef struct {
     decu_demands_t d; /* output */
     float wf_kgps;    /* the shared fuel state */
-    float e_prev[DECU_LOOP_N];
-    bool e_valid; /* e_prev holds the last step's errors */
+    float wf_p_kgps;  /* the selected loop's proportional part in it (integrator = wf - this) */
+    bool e_valid; /* the integrator (wf - wf_p) is valid: else the next step continues WF */
     float noz_int_frac;
     bool rh_burning;                     /* lighting: the jet-pipe pressure ratio shows the flame */
     float rh_err0;                       /* pressure-ratio error when the light-up fuel came on */
@@ -176,6 +179,9 @@ float decu_ctl_vigv_frac(const decu_ctl_params_t *p, float n1c_pct);
 float decu_ctl_rh_light_kgps(const decu_ctl_params_t *p, const decu_meas_t *m);
 /* Velocity-form PI candidate. */
 float decu_ctl_pi_candidate(float wf, float e, float e_prev, float kp, float ki, float dt_s);
+/* The loop whose candidate wins the min/max selection (before the fuel
+ * limits). */
+uint32_t decu_ctl_select_loop(const float cand[DECU_LOOP_N]);
 /* Select among the candidates (index decu_loop_t) and apply the fuel limits;
  * returns WF and the active limiter in *lim. */
 float decu_ctl_select(const float cand[DECU_LOOP_N], float wf_acc, float wf_dec, float wf_min,
