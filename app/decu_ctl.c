@@ -4,6 +4,9 @@
 #include <math.h>
 #include <string.h>
 
+/* The candidate of a loop that proposes nothing in a min-selection. */
+#define DECU_CTL_INACTIVE_KGPS 1.0e6f
+
 const char *decu_ctl_limiter_name(decu_limiter_t l)
 {
     static const char *const names[DECU_LIM_N] = {
@@ -120,44 +123,45 @@ static void loop_errors(const decu_ctl_params_t *p, const decu_meas_t *m, const 
     e[DECU_LOOP_IDLE] = lg->idle_n2_pct - m->n2_pct;
 }
 
-/* The proportional part of loop i's candidate (kg/s, gains already times
- * s): kp e inside the loop's band; beyond it the part grows band_slope times
- * faster, so a limiter far from its limit (or the idle governor far above
- * idle) never wins, and one coming towards its band takes over where its
- * candidate crosses the winner's, continuously (a hard on/off gate would
- * make the candidate jump from "nothing" to the shared integrator plus
- * kp band at the band edge). */
-static float loop_p_part(const decu_ctl_params_t *p, uint32_t i, float e, float kp)
+/* Whether loop i takes part in the selection: a maximum limiter from its
+ * band below its limit up, the idle governor from its band above idle down
+ * (far from them their candidates, I + kp e, are no demand but an artefact of
+ * the loop's gain), the N1c loop always. */
+static bool loop_in_band(const decu_ctl_params_t *p, uint32_t i, float e)
 {
     const float band[DECU_LOOP_N] = {0.0f,          p->n1max_band_pct, p->n2max_band_pct,
                                      p->tbt_band_k, p->p3_band_pa,     p->idle_band_pct};
-    float x = e;
-    if ((i >= (uint32_t)DECU_LOOP_N1MAX) && (i <= (uint32_t)DECU_LOOP_P3) && (e > band[i])) {
-        x = band[i] + (p->band_slope * (e - band[i])); /* far below its limit */
-    } else if ((i == (uint32_t)DECU_LOOP_IDLE) && (e < -band[i])) {
-        x = -band[i] + (p->band_slope * (e + band[i])); /* far above idle */
+    bool in = true;
+    if ((i >= (uint32_t)DECU_LOOP_N1MAX) && (i <= (uint32_t)DECU_LOOP_P3)) {
+        in = e <= band[i];
+    } else if (i == (uint32_t)DECU_LOOP_IDLE) {
+        in = e >= -band[i];
     } else {
-        /* inside the band (and the N1c loop): the PI */
+        /* the set-point loop */
     }
-    return kp * x;
+    return in;
 }
 
 /*
  * Fuel: min/max selection of position-form PI candidates around one shared
- * integrator, WF = I + P_j with I integrating the winner's ki e.  Every
- * candidate is cand_i = I + P_i + ki_i e_i dt; after the selection (and the
- * fuel limits) I = WF - P_j of the loop that won the selection, so under a
- * clamp I tracks the clamp (no wind-up) and a hand-over between loops is
- * continuous (both candidates equal there).  Why not the velocity form
- * WF + kp (e - e_prev) + ki e dt of every loop: with two loops near their
- * set points (N2 within the idle band at a PLA where the N1c loop governs)
- * the selection picks, every frame, the larger (smaller) of two noisy
- * proportional increments and adds it to WF, which rectifies the speed
- * probes' quantisation noise into a drift that only a standing loop error
- * can balance: 3 km Mach 1.2 PLA 40 settled N1 +0.6..0.8 %, FN +6..8 % over
- * the steady-state mode on the idle governor.  Here the proportional noise
- * is not accumulated.  The first step after a (re)start (quick start, the
- * start schedule, light-off) continues the last WF: cand_i = WF + ki e dt.
+ * integrator I: cand_i = I + kp_i e_i + ki_i e_i dt, and after the selection
+ * (and the fuel limits) I = WF - kp_j e_j of the loop j that won, so under a
+ * clamp I tracks the clamp (no wind-up), the integrator integrates only the
+ * winner's error, and a hand-over between two loops in their bands is
+ * continuous (their candidates are equal there).  A loop entering its band
+ * and winning at once (its candidate below the winner's: the winner's
+ * proportional part is larger than the entrant's at its band edge, in a
+ * transient) shifts I so that it continues WF (cand = WF + ki e dt), as the
+ * velocity form did.  Why not the velocity form WF + kp (e - e_prev) + ki e dt
+ * of every loop, as before: with two loops near their set points (N2 inside
+ * the idle band at a PLA where the N1c loop governs) the selection picks,
+ * every frame, the larger (smaller) of two noisy proportional increments and
+ * adds it to WF, which rectifies the speed probes' quantisation noise into a
+ * drift that only a standing loop error balances: 3 km Mach 1.2 PLA 40
+ * settled N1 +0.6..0.8 %, FN +6..8 % over the steady-state mode on the idle
+ * governor.  Here the proportional noise is not accumulated.  The first step
+ * after a (re)start (quick start, light-off, each step of the start
+ * schedule) continues the last WF: cand_i = WF + ki e dt.
  */
 static void fuel_law(decu_ctl_t *c, const decu_ctl_params_t *p, const decu_meas_t *m,
                      const decu_logic_t *lg, float dt_s)
@@ -180,16 +184,20 @@ static void fuel_law(decu_ctl_t *c, const decu_ctl_params_t *p, const decu_meas_
     const bool first = !c->e_valid;
     const float wf_int = c->wf_kgps - c->wf_p_kgps; /* the shared integrator */
     float pp[DECU_LOOP_N];
+    float ki_term[DECU_LOOP_N];
     float cand[DECU_LOOP_N];
+    uint32_t in_mask = 0u;
     for (uint32_t i = 0u; i < (uint32_t)DECU_LOOP_N; i++) {
-        pp[i] = loop_p_part(p, i, e[i], s * g[i].kp);
-        const float ki_term = s * g[i].ki * e[i] * dt_s;
-        if (first) {
-            /* continue WF; a loop beyond its band still proposes nothing near it */
-            const float pb = pp[i] - (s * g[i].kp * e[i]);
-            cand[i] = c->wf_kgps + pb + ki_term;
+        const bool in = loop_in_band(p, i, e[i]);
+        in_mask |= in ? (1u << i) : 0u;
+        pp[i] = s * g[i].kp * e[i];
+        ki_term[i] = s * g[i].ki * e[i] * dt_s;
+        if (in) {
+            /* the first step: every loop continues WF */
+            cand[i] = (first ? c->wf_kgps : (wf_int + pp[i])) + ki_term[i];
         } else {
-            cand[i] = wf_int + pp[i] + ki_term;
+            /* max-selected idle governor: below any candidate, even a negative one */
+            cand[i] = (i == (uint32_t)DECU_LOOP_IDLE) ? -DECU_CTL_INACTIVE_KGPS : DECU_CTL_INACTIVE_KGPS;
         }
     }
     const float p3 = m->p3_pa.v;
@@ -203,8 +211,7 @@ static void fuel_law(decu_ctl_t *c, const decu_ctl_params_t *p, const decu_meas_
         cand[DECU_LOOP_N1C] =
             decu_ctl_pi_candidate(c->wf_kgps, e[DECU_LOOP_IDLE], 0.0f, 0.0f, s * p->idle.ki, dt_s);
         pp[DECU_LOOP_N1C] = 0.0f;
-        cand[DECU_LOOP_IDLE] = 0.0f;
-        pp[DECU_LOOP_IDLE] = 0.0f;
+        cand[DECU_LOOP_IDLE] = -DECU_CTL_INACTIVE_KGPS;
         cand[DECU_LOOP_P3] = c->wf_kgps + (p->start_ramp_kgps2 * dt_s);
         pp[DECU_LOOP_P3] = 0.0f;
         if (m->tbt_k.ok) {
@@ -216,12 +223,24 @@ static void fuel_law(decu_ctl_t *c, const decu_ctl_params_t *p, const decu_meas_
         wf_dec = 0.0f;
         wf_min = p->wf_lightoff_kgps;
     }
-    decu_limiter_t lim = DECU_LIM_NONE;
     const uint32_t j = decu_ctl_select_loop(cand);
+    const bool entered = ((in_mask & ~c->in_mask) & (1u << j)) != 0u;
+    if (!first && !start && entered && (j != c->sel_loop)) {
+        /* the entrant continues WF: shift the shared integrator (every
+         * candidate by the same amount, so the selection stands) */
+        const float shift = (c->wf_kgps + ki_term[j]) - cand[j];
+        for (uint32_t i = 0u; i < (uint32_t)DECU_LOOP_N; i++) {
+            if ((in_mask & (1u << i)) != 0u) {
+                cand[i] += shift;
+            }
+        }
+    }
+    decu_limiter_t lim = DECU_LIM_NONE;
     c->wf_kgps = decu_ctl_select(cand, wf_acc, wf_dec, wf_min, p->wf_max_kgps, &lim);
-    /* I = WF - P_j: the integrator tracks a clamp; in the start the
-     * candidates continue WF, and the first RUN step starts afresh */
-    c->wf_p_kgps = (first && start) ? 0.0f : pp[j];
+    /* I = WF - P_j: the integrator tracks a clamp */
+    c->wf_p_kgps = pp[j];
+    c->in_mask = in_mask;
+    c->sel_loop = j;
     c->e_valid = !start;
     c->d.limiter = lim;
 }

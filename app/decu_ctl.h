@@ -2,8 +2,7 @@
  * sqrtf only, every output saturated).
  *
  * Fuel: position-form PI candidates around one shared integrator I: every
- * loop proposes I + P_i + ki e dt (P_i = kp e inside the loop's band, steeper
- * beyond it); the selected loop's candidate is WF and I = WF - P_j after the
+ * loop inside its band proposes I + kp e + ki e dt; the selected loop's candidate is WF and I = WF - P_j after the
  * fuel limits, so the integrator tracks a clamp (no wind-up) and integrates
  * only the winner's error (the velocity form used before rectified the
  * probes' noise in the selection: decu_ctl.c fuel_law).
@@ -94,7 +93,6 @@ typedef struct {
     float n2max_band_pct;
     float tbt_band_k;
     float p3_band_pa;
-    float band_slope; /* beyond its band a loop's proportional part grows this many times faster */
     /* fuel limits */
     decu_tab_t wfp3_accel; /* N2c % -> WF/P3 max, kg/s per Pa */
     decu_tab_t wfp3_decel; /* N2c % -> WF/P3 min (lean floor) */
@@ -156,7 +154,9 @@ typedef struct {
     decu_demands_t d; /* output */
     float wf_kgps;    /* the shared fuel state */
     float wf_p_kgps;  /* the selected loop's proportional part in it (integrator = wf - this) */
-    bool e_valid; /* the integrator (wf - wf_p) is valid: else the next step continues WF */
+    bool e_valid;      /* the integrator (wf - wf_p) is valid: else the next step continues WF */
+    uint32_t in_mask;  /* loops inside their bands in the last step (bit per decu_loop_t) */
+    uint32_t sel_loop; /* the loop that won the last selection */
     float noz_int_frac;
     bool rh_burning;                     /* lighting: the jet-pipe pressure ratio shows the flame */
     float rh_err0;                       /* pressure-ratio error when the light-up fuel came on */

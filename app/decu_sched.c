@@ -66,7 +66,6 @@ static void load_ctl(decu_ctl_params_t *c)
     c->n2max_band_pct = decu_sched_decu_ctl_n2max_band_pct;
     c->tbt_band_k = decu_sched_decu_ctl_tbt_band_k;
     c->p3_band_pa = decu_sched_decu_ctl_p3_band_pa;
-    c->band_slope = decu_sched_decu_ctl_band_slope;
     c->wfp3_accel =
         tab(decu_sched_decu_accel_wfp3_n2c_pct, decu_sched_decu_accel_wfp3_wfp3_max_kgps_pa,
             DECU_SCHED_DECU_ACCEL_WFP3_N2C_PCT_LEN);

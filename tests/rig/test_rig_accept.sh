@@ -27,6 +27,7 @@ decu=$BIN/decu
 [ "$eng" = f404_class ] && decu=$F404_BUILD/x86_uxbus/bin/decu
 for s in tests/rig/scen/accept_*.cfg; do
     n=$eng/$(basename "$s" .cfg)
+    fail0=$fail
     mkdir -p "$OUT/$n"
     export PSSM_UXBUS_NAMESPACE="rigacc$$$eng$(basename "$s" .cfg)"
     "$decu" --engine-bus e1 --aircraft-bus ac --engine 1 --sync-timeout 100 --watchdog 20000 >"$OUT/$n/decu1.txt" 2>&1 &
@@ -38,7 +39,6 @@ for s in tests/rig/scen/accept_*.cfg; do
         --aircraft-bus ac --out "$OUT/$n" --quiet >"$OUT/$n/rig.txt" 2>&1 || rc=$?
     kill -TERM $d1 $d2 2>/dev/null || true
     wait $d1 $d2 2>/dev/null || true
-    for e in 1 2; do gnuplot -e "out='$OUT/$n'; eng=$e; title='$n'" sim_host/plot_rig.gp 2>/dev/null || true; done
     if grep -q "DECU_CTL frames 0$" "$OUT/$n/rig.txt"; then
         echo "skipped: the DECU image sends no DECU_CTL (foundation image without the control laws of issue 13)"
         exit 77
@@ -58,6 +58,11 @@ for s in tests/rig/scen/accept_*.cfg; do
         fi
     done
     grep -q "rejected 0 " "$OUT/$n/rig.txt" || { echo "FAIL $n: rejected frames"; fail=1; }
+    # plots (gnuplot: 7-20 s per engine, 2/3 of this test's time when every run was
+    # plotted) only for a failed run, or for all with PSSM_ACCEPT_PLOTS=1
+    if [ "$fail" -ne "$fail0" ] || [ "${PSSM_ACCEPT_PLOTS:-0}" = 1 ]; then
+        for e in 1 2; do gnuplot -e "out='$OUT/$n'; eng=$e; title='$n'" sim_host/plot_rig.gp 2>/dev/null || true; done
+    fi
 done
 done
 [ "$fail" -eq 0 ] || exit 1

@@ -98,7 +98,6 @@ void decu_test_params(decu_test_params_t *p)
     c->n2max_band_pct = 2.0f;
     c->tbt_band_k = 40.0f;
     c->p3_band_pa = 2.0e5f;
-    c->band_slope = 20.0f;
     c->wfp3_accel = TAB(k_n2c, k_acc);
     c->wfp3_decel = TAB(k_n2c, k_dec);
     c->wfp3_start = TAB(k_start_n2c, k_start);

@@ -1,6 +1,7 @@
 /* Unit tests of the DECU control laws: every limiter wins the selection when
  * its quantity reaches its limit, with the active limiter reported; the
- * velocity-form PI; the start fuel schedule; guide vanes; nozzle; reheat
+ * position-form PI around one shared integrator (two loops in their bands
+ * settle on the set point under quantisation noise); the start fuel schedule; guide vanes; nozzle; reheat
  * fuel and staging; quick start without a bump; and a closed loop on a
  * first-order spool model that settles without wind-up. */
 #include <math.h>
@@ -135,6 +136,16 @@ static void test_each_limiter_in_the_law(void **state)
     c = run_fixed(&m, 20.0f, 0.3f, 70u);
     assert_int_equal(c.d.limiter, DECU_LIM_DECEL);
     assert_float_equal(c.wf_kgps, 0.175f, 1e-5);
+    /* a slam down (PLA 75 -> 20 at N1c 95 %): the N1c candidate drops below
+     * zero at once; under the floor the integrator tracks the N1c loop (the
+     * idle governor, far above idle, must not take its place: its step back
+     * onto the N1c loop then jumped by the difference of their parts) */
+    c = run_fixed(&m, 75.0f, 0.3f, 3u);
+    decu_logic_t lg_d;
+    running(&lg_d);
+    decu_ctl_step(&c, &g_p.ctl, &m, &lg_d, 20.0f, DT);
+    assert_int_equal(c.d.limiter, DECU_LIM_DECEL);
+    assert_int_equal(c.sel_loop, (uint32_t)DECU_LOOP_N1C);
     /* idle governor: N2 below the idle floor while the N1c demand is met */
     decu_test_meas(&m, &g_p, 38.0f, 60.0f);
     m.p3_pa.v = 3.0e5f;
@@ -465,6 +476,92 @@ static void test_closed_loop_toy_spool(void **state)
                 15.0f); /* the toy spool sets the time, not the DECU: the rig tests time it */
 }
 
+/* Two loops in their bands at one steady point, with the speed probes'
+ * quantisation (N1 0.03 %, N2 0.057 % steps, dithered): the set point N1c
+ * 68 % governs, N2 sits 0.15 % above the idle floor (inside the governor's
+ * 0.5 % band), as at 3 km Mach 1.2 PLA 40.  The loop must settle on the N1c
+ * demand; the velocity form used before rectified the noise in the
+ * selection and settled N1 0.6 % high, on the idle governor part of the time. */
+static float quantise_dither(float v, float q, uint32_t *rng)
+{
+    *rng = (*rng * 1664525u) + 1013904223u;
+    const float u = (float)(*rng >> 8) / 16777216.0f; /* 0..1 */
+    return q * floorf((v / q) + u);
+}
+
+static void test_two_loops_in_band_settle_on_the_set_point(void **state)
+{
+    (void)state;
+    decu_test_params(&g_p);
+    decu_meas_t m;
+    decu_test_meas(&m, &g_p, 68.0f, 75.8f);
+    decu_ctl_t c;
+    decu_logic_t lg;
+    running(&lg);
+    lg.idle_n2_pct = 75.65f;
+    decu_ctl_init(&c, &g_p.ctl);
+    static const float k_n1[] = {38.0f, 68.0f, 88.0f, 100.0f};
+    static const float k_wf[] = {0.072f, 0.183f, 0.617f, 1.303f};
+    static const float k_n2[] = {62.87f, 75.8f, 86.3f, 94.05f};
+    static const float k_p3[] = {2.39e5f, 6.3e5f, 1.5e6f, 2.58e6f};
+    const decu_tab_t wf_of_n1 = {k_n1, k_wf, 4u};
+    const decu_tab_t n2_of_n1 = {k_n1, k_n2, 4u};
+    const decu_tab_t p3_of_n1 = {k_n1, k_p3, 4u};
+    const float pla = 40.0f; /* N1c demand 68 % */
+    c.wf_kgps = 0.183f;
+    float n1 = 68.0f;
+    uint32_t rng = 12345u;
+    double sum = 0.0;
+    uint32_t n = 0u;
+    uint32_t idle_steps = 0u;
+    for (uint32_t i = 0u; i < 70u * 60u; i++) {
+        n1 += (decu_tab_inverse(&wf_of_n1, c.wf_kgps) - n1) * (DT / 0.8f);
+        m.n1_pct = quantise_dither(n1, 0.03f, &rng);
+        m.n1c_pct = m.n1_pct;
+        m.n2_pct = quantise_dither(decu_tab_lookup(&n2_of_n1, n1), 0.057f, &rng);
+        m.n2c_pct = m.n2_pct;
+        m.p3_pa.v = decu_tab_lookup(&p3_of_n1, n1);
+        decu_ctl_step(&c, &g_p.ctl, &m, &lg, pla, DT);
+        if (i >= (70u * 30u)) {
+            sum += (double)n1;
+            n++;
+            idle_steps += (c.d.limiter == DECU_LIM_IDLE_GOV) ? 1u : 0u;
+        }
+    }
+    const double n1_mean = sum / (double)n;
+    print_message("two loops in band: N1 mean %.4f %% (demand 68), idle governor %u of %u steps\n",
+                  n1_mean, idle_steps, n);
+    assert_true(fabs(n1_mean - 68.0) < 0.02);
+}
+
+/* A limiter entering its band while the winner's proportional part is larger
+ * than the entrant's takes over without a step: it continues WF (shared
+ * integrator shifted), then governs. */
+static void test_band_entry_continues_wf(void **state)
+{
+    (void)state;
+    decu_test_params(&g_p);
+    decu_meas_t m;
+    decu_test_meas(&m, &g_p, 80.0f, 88.0f);
+    m.p3_pa.v = 2.0e6f;
+    m.tbt_k.v = 1350.0f; /* 50 K below the limit: outside the 40 K band */
+    decu_ctl_t c = run_fixed(&m, 75.0f, 0.6f, 10u); /* N1c 20 % short: fuel rising */
+    assert_int_equal(c.d.limiter, DECU_LIM_NONE);
+    decu_logic_t lg;
+    running(&lg);
+    const float wf0 = c.wf_kgps;
+    m.tbt_k.v = 1365.0f; /* inside the band */
+    decu_ctl_step(&c, &g_p.ctl, &m, &lg, 75.0f, DT);
+    assert_int_equal(c.d.limiter, DECU_LIM_TBT);
+    /* the step is the TBT loop's integral term only (0.0005 kg/s per K, 35 K) */
+    assert_float_equal(c.wf_kgps, wf0 + (0.006f * 35.0f * DT), 1e-5);
+    /* and it then holds the limit: fuel falls as TBT rises over it */
+    m.tbt_k.v = 1410.0f;
+    decu_ctl_step(&c, &g_p.ctl, &m, &lg, 75.0f, DT);
+    assert_int_equal(c.d.limiter, DECU_LIM_TBT);
+    assert_true(c.wf_kgps < wf0);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -472,6 +569,7 @@ int main(void)
         cmocka_unit_test(test_pi_candidate_and_select),
         cmocka_unit_test(test_each_limiter_in_the_law),
         cmocka_unit_test(test_tbt_reversion),
+        cmocka_unit_test(test_band_entry_continues_wf),
         cmocka_unit_test(test_start_schedule),
         cmocka_unit_test(test_vigv),
         cmocka_unit_test(test_nozzle_holds_pressure_ratio),
@@ -479,6 +577,7 @@ int main(void)
         cmocka_unit_test(test_reheat_light_far_and_nozzle_follow),
         cmocka_unit_test(test_quickstart_no_bump),
         cmocka_unit_test(test_closed_loop_toy_spool),
+        cmocka_unit_test(test_two_loops_in_band_settle_on_the_set_point),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
