@@ -189,7 +189,9 @@ static void fuel_law(decu_ctl_t *c, const decu_ctl_params_t *p, const decu_meas_
     uint32_t in_mask = 0u;
     for (uint32_t i = 0u; i < (uint32_t)DECU_LOOP_N; i++) {
         const bool in = loop_in_band(p, i, e[i]);
-        in_mask |= in ? (1u << i) : 0u;
+        if (in) {
+            in_mask |= (1u << i);
+        }
         pp[i] = s * g[i].kp * e[i];
         ki_term[i] = s * g[i].ki * e[i] * dt_s;
         if (in) {
@@ -197,7 +199,8 @@ static void fuel_law(decu_ctl_t *c, const decu_ctl_params_t *p, const decu_meas_
             cand[i] = (first ? c->wf_kgps : (wf_int + pp[i])) + ki_term[i];
         } else {
             /* max-selected idle governor: below any candidate, even a negative one */
-            cand[i] = (i == (uint32_t)DECU_LOOP_IDLE) ? -DECU_CTL_INACTIVE_KGPS : DECU_CTL_INACTIVE_KGPS;
+            cand[i] =
+                (i == (uint32_t)DECU_LOOP_IDLE) ? -DECU_CTL_INACTIVE_KGPS : DECU_CTL_INACTIVE_KGPS;
         }
     }
     const float p3 = m->p3_pa.v;

@@ -1,11 +1,12 @@
 /* DECU control laws (70 Hz, single precision, bounded: no double, libm
  * sqrtf only, every output saturated).
  *
- * Fuel: position-form PI candidates around one shared integrator I: every
- * loop inside its band proposes I + kp e + ki e dt; the selected loop's candidate is WF and I = WF - P_j after the
- * fuel limits, so the integrator tracks a clamp (no wind-up) and integrates
- * only the winner's error (the velocity form used before rectified the
- * probes' noise in the selection: decu_ctl.c fuel_law).
+ * Fuel: position-form PI candidates around one shared integrator I:
+ * every loop inside its band proposes I + kp e + ki e dt; the selected
+ * candidate is WF, and I = WF - kp_j e_j of the winner after the fuel
+ * limits, so the integrator tracks a clamp (no wind-up) and integrates only
+ * the winner's error (the velocity form used before rectified the probes'
+ * noise in the selection: decu_ctl.c fuel_law).
  *   WF_sp  = min(N1c set-point PI, N1 max, N2 max, TBT max, P3 max)
  *   WF     = max(WF_sp, idle governor on N2)
  *   WF     = min(WF, (WF/P3)_accel(N2c) * P3)     acceleration limiter
@@ -151,9 +152,9 @@ typedef struct {
 } decu_demands_t;
 
 typedef struct {
-    decu_demands_t d; /* output */
-    float wf_kgps;    /* the shared fuel state */
-    float wf_p_kgps;  /* the selected loop's proportional part in it (integrator = wf - this) */
+    decu_demands_t d;  /* output */
+    float wf_kgps;     /* the shared fuel state */
+    float wf_p_kgps;   /* the selected loop's proportional part in it (integrator = wf - this) */
     bool e_valid;      /* the integrator (wf - wf_p) is valid: else the next step continues WF */
     uint32_t in_mask;  /* loops inside their bands in the last step (bit per decu_loop_t) */
     uint32_t sel_loop; /* the loop that won the last selection */

@@ -1,8 +1,9 @@
 /* Unit tests of the DECU control laws: every limiter wins the selection when
  * its quantity reaches its limit, with the active limiter reported; the
  * position-form PI around one shared integrator (two loops in their bands
- * settle on the set point under quantisation noise); the start fuel schedule; guide vanes; nozzle; reheat
- * fuel and staging; quick start without a bump; and a closed loop on a
+ * settle on the set point under quantisation noise, a band entrant
+ * continues WF); the start fuel schedule; guide vanes; nozzle; reheat fuel
+ * and staging; quick start without a bump; and a closed loop on a
  * first-order spool model that settles without wind-up. */
 #include <math.h>
 #include <setjmp.h>
