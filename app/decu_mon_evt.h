@@ -40,12 +40,24 @@
  * Reheat extinction (the logic's EXTINGUISHED from LIT): recorded (a
  *   light-up that failed is recorded as its own code); reheat fuel is
  *   already zero and it relights only through a new arming (paper Fig. 7).
+ * Flight-condition changes: the trigger needs P3/P1 to drop as well (an
+ *   altitude or Mach step moves P1 with P3); a flame-out needs TBT falling
+ *   with the laws' WF/P3 held (a fuel cut by the laws cools the turbine
+ *   too); no rebound with TBT and N2 held is no event.
  * Ground start (weight on wheels, CRANKING / LIGHTOFF / ACCEL_IDLE): hot
- *   start = TBT above the start limit + 50 K for 0.3 s; hung start = N2 up
- *   by less than 1 % in 8 s (cranking or accelerating): start aborted (fuel cut: the logic sees
- * master off) until the pilot switches master off. Overspeed: N1 or N2 above its limit + 4 % for 3
- * frames: fuel cut (the overspeed protection), until master off.  Over-temperature: TBT above the
- * limit + 60 K for 0.5 s: warning and record (the TBT limiter acts). */
+ *   start = TBT above the start limit for 2 frames, or above the start limit
+ *   - 150 K with TBT 50 ms ahead above the start limit + 50 K (impending);
+ *   hung start = N2 up by less than 1 % in 8 s: start aborted (fuel and
+ *   ignition off: the logic sees master off until the pilot's master off),
+ *   then 30 s dry motoring (start valve held open on the bus).
+ * Overspeed: N1 or N2 above its limit + 4 % for 3 frames: fuel dip to 60 %
+ *   and warning; above the limit + 7.5 % for 3 frames (measured speeds
+ *   only): the HP shut-off valve closed on the bus and master off for the
+ *   logic, latched until master off (no auto-relight).
+ * Over-temperature (engine running): TBT above the limit + 30 K for 0.5 s:
+ *   reheat cancelled and the main fuel limited to 85 % of the laws' demand
+ *   (until PLA idle or master off); above the limit + 100 K for 1 s: on the
+ *   ground a shut-down, in flight a warning (docs/monitoring.md). */
 #ifndef DECU_MON_EVT_H
 #define DECU_MON_EVT_H
 
@@ -65,6 +77,7 @@ typedef struct {
     float tbt_max_k;
     float tbt_start_max_k;
     float pla_min_rh_deg;
+    float pla_idle_deg;
 } decu_mon_evt_params_t;
 
 typedef enum {
@@ -81,7 +94,12 @@ typedef struct {
     float noz_open_frac; /* added to the nozzle demand */
     bool ign_on;         /* auto-relight igniters */
     bool rh_cancel;      /* reheat deselected for the logic */
-    bool fuel_cut;       /* master off for the logic (abort / overspeed) */
+    bool rh_off;         /* reheat deselected for the logic (rh_cancel or over-temperature) */
+    bool fuel_cut;       /* master off for the logic (abort / overspeed / shut-down) */
+    bool hpsov_shut;     /* HP shut-off valve closed on the bus whatever the logic says
+                            (overspeed protection, ground over-temperature shut-down) */
+    bool motor_on;       /* dry motoring: starter valve open after a ground start abort */
+    float wf_cap_kgps;   /* over-temperature reduced fuel limit, 0 = none */
     /* warnings */
     bool warn_surge;
     bool warn_flameout;
@@ -90,12 +108,18 @@ typedef struct {
     bool warn_n1_os;
     bool warn_n2_os;
     bool warn_overtemp;
+    bool ot_reduced; /* over-temperature stage 1: reduced-limit reversion */
+    bool ot_severe;  /* stage 2 */
     bool caut_rh_fail;
     /* state */
     decu_surge_state_t surge;
     float p3_hist[DECU_MON_P3_HIST];
     float tbt_hist[DECU_MON_P3_HIST];
     float wf_hist[DECU_MON_P3_HIST]; /* the laws' main fuel demand */
+    float pr_hist[DECU_MON_P3_HIST]; /* P3 / P1 */
+    float wfp3_0;                    /* the laws' WF/P3 at the trigger */
+    float n2_trig;                   /* N2 % at the trigger */
+    uint32_t p3_steps;               /* P3 drops classified as no event */
     uint32_t quiet_frames;           /* after a fuel cut by the laws */
     uint32_t p3_n;
     float p3_ref; /* at the trigger */
@@ -121,11 +145,21 @@ typedef struct {
     uint32_t rh_n;
     uint32_t buzz_frames;
     uint32_t ot_frames;
+    uint32_t ot2_frames;
+    bool ot_shutdown;
     uint32_t os1_frames;
     uint32_t os2_frames;
-    uint32_t runaway_frames;
+    uint32_t cut1_frames;
+    uint32_t cut2_frames;
     bool os_dip;
+    bool os_shutoff;   /* overspeed stage 2 latched (until master off) */
+    uint32_t os_spool; /* 1 or 2: the spool that tripped it */
     uint32_t hot_frames;
+    float hs_tbt1; /* TBT 1 and 2 frames ago (hot-start slope) */
+    float hs_tbt2;
+    uint32_t hs_n;
+    float hot_tbt_k; /* TBT at the hot-start detection */
+    uint32_t motor_frames;
     uint32_t start_frames;
     float start_n2;
     decu_rh_state_t rh_prev;
@@ -138,12 +172,22 @@ typedef struct {
     uint32_t extinctions;
 } decu_mon_evt_t;
 
+/* Which inputs are the sensors' own (not synthesised by a reversion): the
+ * surge classifier needs a measured P3, the overspeed protection runs on
+ * measured speeds only (a speed synthesised from the other spool cannot
+ * show that spool's runaway). */
+typedef struct {
+    bool p3;
+    bool n1;
+    bool n2;
+} decu_mon_evt_measured_t;
+
 void decu_mon_evt_init(decu_mon_evt_t *e);
-/* One 140 Hz step.  P3_MEASURED: P3 is the sensor's (not synthesised);
- * WF_DEM_KGPS: the laws' main fuel demand. */
+/* One 140 Hz step.  MEAS: the measured inputs; WF_DEM_KGPS: the laws' main
+ * fuel demand. */
 void decu_mon_evt_step(decu_mon_evt_t *e, const decu_mon_evt_params_t *p, const decu_meas_t *m,
-                       bool p3_measured, float wf_dem_kgps, const decu_logic_t *lg,
-                       const decu_cmd_t *c, float alt_m, decu_fault_t *f, uint32_t frame,
-                       const decu_fault_freeze_t *ff);
+                       const decu_mon_evt_measured_t *meas, float wf_dem_kgps,
+                       const decu_logic_t *lg, const decu_cmd_t *c, float alt_m, decu_fault_t *f,
+                       uint32_t frame, const decu_fault_freeze_t *ff);
 
 #endif /* DECU_MON_EVT_H */
