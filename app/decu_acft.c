@@ -60,13 +60,18 @@ void decu_acft_receive(decu_acft_t *ac, uint32_t k)
         return;
     }
     bool more = true;
+    bool polled = false;
     for (uint32_t i = 0u; more && (i < ACFT_DRAIN_MAX); i++) {
         hal_can_frame_t f;
         const hal_status_t st = hal_can_recv(ac->bus, &f);
         if (st == HAL_E_AGAIN) {
+            /* One look at the OS per frame (what the rig sent before
+             * SIM_SYNC is there); again only after a look that took its
+             * maximum. */
             uint32_t n = 0u;
-            const hal_status_t pst = hal_can_poll(ac->bus, &n);
+            const hal_status_t pst = polled ? HAL_E_AGAIN : hal_can_poll(ac->bus, &n);
             more = ((pst == HAL_OK) || (pst == HAL_E_OVERFLOW)) && (n != 0u);
+            polled = n < BOARD_CAN_POLL_MAX_FRAMES;
         } else if (st != HAL_OK) {
             more = false;
         } else {

@@ -603,9 +603,12 @@ int decu_app_lockstep_frame(decu_app_t *app, uint64_t timeout_ns)
     decu_eio_t *e = &app->eio;
     /* No drain before the wait: hal_can_wait returns at once when frames
      * are queued or readable, so a look first would be one more ppoll per
-     * frame. */
+     * frame.  The aircraft bus is looked at in the same system call (the
+     * rig sends it before SIM_SYNC): its receive task then knows what is
+     * there without a look of its own. */
     if (!e->sync_pending) {
-        const hal_status_t st = hal_can_wait(e->bus, timeout_ns);
+        const hal_status_t st = app->acft.open ? hal_can_wait_with(e->bus, &app->acft.bus, 1u, timeout_ns)
+                                               : hal_can_wait(e->bus, timeout_ns);
         if (st == HAL_E_TIMEOUT) {
             app->last_sync_ns = hal_time_mono_ns();
             sync_lost(app);

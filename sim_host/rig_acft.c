@@ -28,9 +28,10 @@ void rig_acft_close(rig_acft_t *a)
 int rig_acft_drain(rig_acft_t *a, uint32_t now_frame)
 {
     pssm_can_aircraft_cockpit_tick(&a->cockpit, now_frame);
+    bool polled = false; /* one look at the OS per drain */
     for (int i = 0; i < 4096; i++) {
         hal_can_frame_t f;
-        const int r = rig_bus_recv(&a->bus, &f);
+        const int r = rig_bus_recv_once(&a->bus, &f, &polled);
         if (r < 0) {
             return -1;
         }

@@ -4,6 +4,7 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "board_config.h"
 #include "hal_time.h"
 
 int rig_bus_open(rig_bus_t *rb, const char *ifname, rig_canlog_t *log)
@@ -49,6 +50,41 @@ int rig_bus_send(rig_bus_t *rb, const hal_can_frame_t *frame)
     return 0;
 }
 
+static int took(rig_bus_t *rb, const hal_can_frame_t *frame)
+{
+    rb->rx_frames++;
+    if ((frame->flags & HAL_CAN_FLAG_ERR) != 0u) {
+        rb->rx_errors++;
+    }
+    if (rb->log != NULL) {
+        rig_canlog_write(rb->log, (frame->ts_ns != 0u) ? frame->ts_ns : hal_time_real_ns(),
+                         rb->ifname, frame);
+    }
+    return 1;
+}
+
+int rig_bus_recv_queued(rig_bus_t *rb, hal_can_frame_t *frame)
+{
+    return (hal_can_recv(rb->bus, frame) == HAL_OK) ? took(rb, frame) : 0;
+}
+
+int rig_bus_recv_once(rig_bus_t *rb, hal_can_frame_t *frame, bool *polled)
+{
+    if (hal_can_recv(rb->bus, frame) == HAL_OK) {
+        return took(rb, frame);
+    }
+    if (*polled) {
+        return 0;
+    }
+    uint32_t n = 0u;
+    const hal_status_t st = hal_can_poll(rb->bus, &n);
+    if ((st != HAL_OK) && (st != HAL_E_OVERFLOW)) {
+        return -1;
+    }
+    *polled = n < BOARD_CAN_POLL_MAX_FRAMES;
+    return rig_bus_recv_queued(rb, frame);
+}
+
 int rig_bus_recv(rig_bus_t *rb, hal_can_frame_t *frame)
 {
     hal_status_t st = hal_can_recv(rb->bus, frame);
@@ -66,15 +102,7 @@ int rig_bus_recv(rig_bus_t *rb, hal_can_frame_t *frame)
     if (st != HAL_OK) {
         return -1;
     }
-    rb->rx_frames++;
-    if ((frame->flags & HAL_CAN_FLAG_ERR) != 0u) {
-        rb->rx_errors++;
-    }
-    if (rb->log != NULL) {
-        rig_canlog_write(rb->log, (frame->ts_ns != 0u) ? frame->ts_ns : hal_time_real_ns(),
-                         rb->ifname, frame);
-    }
-    return 1;
+    return took(rb, frame);
 }
 
 int rig_bus_flush(rig_bus_t *rb)
@@ -92,6 +120,22 @@ int rig_bus_flush(rig_bus_t *rb)
 int rig_bus_wait(rig_bus_t *rb, uint64_t timeout_ns)
 {
     hal_status_t st = hal_can_wait(rb->bus, timeout_ns);
+    if (st == HAL_OK) {
+        return 1;
+    }
+    return (st == HAL_E_TIMEOUT) ? 0 : -1;
+}
+
+int rig_bus_wait_with(rig_bus_t *rb, rig_bus_t *const *also, int n, uint64_t timeout_ns)
+{
+    hal_can_bus_t b[BOARD_CAN_MAX_BUSES];
+    uint32_t m = 0u;
+    for (int i = 0; i < n && m + 1u < BOARD_CAN_MAX_BUSES; i++) {
+        if (also[i] != rb && also[i]->open) {
+            b[m++] = also[i]->bus;
+        }
+    }
+    hal_status_t st = hal_can_wait_with(rb->bus, b, m, timeout_ns);
     if (st == HAL_OK) {
         return 1;
     }

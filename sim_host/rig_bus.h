@@ -32,6 +32,15 @@ int rig_bus_recv(rig_bus_t *rb, hal_can_frame_t *frame);
 int rig_bus_flush(rig_bus_t *rb);
 /* Wait up to timeout_ns for a frame; 1 when one is ready, 0 on timeout, -1 error. */
 int rig_bus_wait(rig_bus_t *rb, uint64_t timeout_ns);
+/* rig_bus_wait on RB with the N buses ALSO looked at in the same system call
+ * (hal_can_wait_with: their next receive knows what is there). */
+int rig_bus_wait_with(rig_bus_t *rb, rig_bus_t *const *also, int n, uint64_t timeout_ns);
+/* A frame already received (queued in the HAL), without looking at the OS:
+ * 1 (FRAME filled, logged), 0 none. */
+int rig_bus_recv_queued(rig_bus_t *rb, hal_can_frame_t *frame);
+/* rig_bus_recv looking at the OS at most once per drain (*POLLED, false at
+ * the drain's start; a look that took its maximum may look again). */
+int rig_bus_recv_once(rig_bus_t *rb, hal_can_frame_t *frame, bool *polled);
 void rig_bus_close(rig_bus_t *rb);
 
 #endif /* RIG_BUS_H */

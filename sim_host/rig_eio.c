@@ -45,11 +45,11 @@ static void on_ack(rig_eio_t *e)
     }
 }
 
-int rig_eio_drain(rig_eio_t *e, uint32_t now_frame)
+static int drain(rig_eio_t *e, uint32_t now_frame, bool queued_only)
 {
     for (int i = 0; i < 4096; i++) {
         hal_can_frame_t f;
-        const int r = rig_bus_recv(&e->bus, &f);
+        const int r = queued_only ? rig_bus_recv_queued(&e->bus, &f) : rig_bus_recv(&e->bus, &f);
         if (r < 0) {
             return -1;
         }
@@ -73,6 +73,16 @@ int rig_eio_drain(rig_eio_t *e, uint32_t now_frame)
         }
     }
     return 0;
+}
+
+int rig_eio_drain(rig_eio_t *e, uint32_t now_frame)
+{
+    return drain(e, now_frame, false);
+}
+
+int rig_eio_drain_queued(rig_eio_t *e, uint32_t now_frame)
+{
+    return drain(e, now_frame, true);
 }
 
 void rig_eio_cmd(rig_eio_t *e, uint32_t now_frame, rig_plant_cmd_t *cmd)

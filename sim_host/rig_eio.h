@@ -53,6 +53,9 @@ int rig_eio_open(rig_eio_t *e, const char *ifname, rig_canlog_t *log);
 void rig_eio_close(rig_eio_t *e);
 /* Receive everything waiting; ACK(expect) sets ack_seen.  0 or -1 (bus error). */
 int rig_eio_drain(rig_eio_t *e, uint32_t now_frame);
+/* rig_eio_drain of the frames already received (the HAL's queue), without
+ * looking at the OS: lockstep, after every ACK(k-1) was seen. */
+int rig_eio_drain_queued(rig_eio_t *e, uint32_t now_frame);
 /* The plant command from the mailboxes (sample and hold); *cmd keeps its
  * value where no valid data has arrived yet. */
 void rig_eio_cmd(rig_eio_t *e, uint32_t now_frame, rig_plant_cmd_t *cmd);

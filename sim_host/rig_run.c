@@ -195,6 +195,18 @@ static int wait_for_decus(rig_t *rig)
 static void wait_acks(rig_t *rig, uint64_t k)
 {
     const uint64_t t_sync = hal_time_mono_ns();
+    /* Every bus is looked at in each wait (one ppoll): the other engine
+     * buses (an ACK there is then known) and the aircraft bus (the DECUs'
+     * words, sent before their ACKs: task_apply reads them without a look
+     * of its own). */
+    rig_bus_t *buses[RIG_MAX_ENGINES + 1];
+    int n_bus = 0;
+    for (int i = 0; i < rig->n_eng; i++) {
+        buses[n_bus++] = &rig->eng[i].eio.bus;
+    }
+    if (rig->have_acft) {
+        buses[n_bus++] = &rig->acft.bus;
+    }
     for (int i = 0; i < rig->n_eng && !rig->failed; i++) {
         rig_engine_t *e = &rig->eng[i];
         uint64_t next_report = t_sync + rig->silence_report_ns;
@@ -202,7 +214,8 @@ static void wait_acks(rig_t *rig, uint64_t k)
         /* Wait before the first drain: the wait returns at once when frames
          * are queued or readable, and a drain first would look at the
          * socket once more per frame (docs/performance.md). */
-        if (!e->eio.ack_seen && rig_bus_wait(&e->eio.bus, rig->silence_report_ns) < 0) {
+        if (!e->eio.ack_seen &&
+            rig_bus_wait_with(&e->eio.bus, buses, n_bus, rig->silence_report_ns) < 0) {
             rig_fail(rig, "engine %d: waiting on '%s' failed", i + 1, e->ifname);
             return;
         }
@@ -244,7 +257,7 @@ static void wait_acks(rig_t *rig, uint64_t k)
             if (until > t_sync + rig->silence_limit_ns) {
                 until = t_sync + rig->silence_limit_ns;
             }
-            if (until > now && rig_bus_wait(&e->eio.bus, until - now) < 0) {
+            if (until > now && rig_bus_wait_with(&e->eio.bus, buses, n_bus, until - now) < 0) {
                 rig_fail(rig, "engine %d: waiting on '%s' failed", i + 1, e->ifname);
                 return;
             }

@@ -63,9 +63,13 @@ static void task_apply(void *ctx, uint64_t k)
     rig_t *rig = ctx;
     for (int i = 0; i < rig->n_eng; i++) {
         rig_engine_t *e = &rig->eng[i];
-        /* lockstep: everything arrived before ACK(k-1) and was drained while
-         * waiting for it; real time: this is the sample (held until the next) */
-        if (rig_eio_drain(&e->eio, (uint32_t)k) != 0) {
+        /* lockstep: everything arrived before ACK(k-1) and was read while
+         * waiting for it (a DECU sends nothing of frame k-1 after its ACK):
+         * the queue, no look at the OS; frame 0 and real time: this is the
+         * sample (held until the next) */
+        const bool queued = rig->clock == RIG_CLOCK_LOCKSTEP && k > 0u;
+        if ((queued ? rig_eio_drain_queued(&e->eio, (uint32_t)k)
+                    : rig_eio_drain(&e->eio, (uint32_t)k)) != 0) {
             rig_fail(rig, "engine %d: receive on '%s' failed", i + 1, e->ifname);
         }
         rig_eio_cmd(&e->eio, (uint32_t)k, &e->cmd);

@@ -452,7 +452,9 @@ hal_status_t hal_can_recv(hal_can_bus_t bus, hal_can_frame_t *frame)
     return HAL_OK;
 }
 
-hal_status_t hal_can_wait(hal_can_bus_t bus, uint64_t timeout_ns)
+/* hal_can_wait and hal_can_wait_with (N_ALSO 0: the plain wait). */
+static hal_status_t hal_can_wait_impl(hal_can_bus_t bus, const hal_can_bus_t *also,
+                                      uint32_t n_also, uint64_t timeout_ns)
 {
     hal_can_bus_entry_t *e = hal_can_entry(bus);
     if (e == NULL) {
@@ -460,6 +462,16 @@ hal_status_t hal_can_wait(hal_can_bus_t bus, uint64_t timeout_ns)
     }
     if (e->started == 0u) {
         return HAL_E_STATE;
+    }
+    for (uint32_t i = 0u; i < n_also; i++) {
+        hal_can_bus_entry_t *a = hal_can_entry(also[i]);
+        if (a == NULL) {
+            return HAL_E_NOBUS;
+        }
+        if ((a->started == 0u) || (also[i] == bus)) {
+            return HAL_E_STATE;
+        }
+        hal_can_flush_entry(also[i], a); /* a wait is a sleep: nothing stays queued */
     }
     hal_can_flush_entry(bus, e);
     if (e->rxq_count != 0u) {
@@ -475,7 +487,8 @@ hal_status_t hal_can_wait(hal_can_bus_t bus, uint64_t timeout_ns)
         if ((round > 0u) && (rem == 0u)) {
             break;
         }
-        hal_status_t st = hal_can_impl_wait(bus, rem);
+        hal_status_t st = (n_also == 0u) ? hal_can_impl_wait(bus, rem)
+                                         : hal_can_impl_wait_with(bus, also, n_also, rem);
         if (st == HAL_E_TIMEOUT) {
             return HAL_E_TIMEOUT;
         }
@@ -497,6 +510,20 @@ hal_status_t hal_can_wait(hal_can_bus_t bus, uint64_t timeout_ns)
         now = hal_time_mono_ns();
     }
     return HAL_E_TIMEOUT;
+}
+
+hal_status_t hal_can_wait(hal_can_bus_t bus, uint64_t timeout_ns)
+{
+    return hal_can_wait_impl(bus, NULL, 0u, timeout_ns);
+}
+
+hal_status_t hal_can_wait_with(hal_can_bus_t bus, const hal_can_bus_t *also, uint32_t n_also,
+                               uint64_t timeout_ns)
+{
+    if (((also == NULL) && (n_also != 0u)) || (n_also >= BOARD_CAN_MAX_BUSES)) {
+        return HAL_E_INVAL;
+    }
+    return hal_can_wait_impl(bus, also, n_also, timeout_ns);
 }
 
 hal_status_t hal_can_get_state(hal_can_bus_t bus, hal_can_state_t *state,
@@ -604,7 +631,8 @@ uint32_t hal_can_counters_line(const hal_can_counters_t *c, char *buf, uint32_t 
              {"bus_off_recoveries", c->bus_off_recoveries},
              {"peer_error_frames", c->peer_error_frames},
              {"peers_reaped", c->peers_reaped},
-             {"os_calls", c->os_calls}};
+             {"os_calls", c->os_calls},
+             {"tx_peer_filtered", c->tx_peer_filtered}};
     uint32_t pos = 0u;
     for (uint32_t i = 0u; i < (uint32_t)(sizeof(f) / sizeof(f[0])); i++) {
         if (!hal_can_put_counter(buf, cap, &pos, f[i].name, f[i].v)) {

@@ -43,6 +43,11 @@ hal_status_t hal_can_impl_read_nb(hal_can_bus_t bus, hal_can_frame_t *frame, uin
 /* Block until the OS has something to read for BUS or TIMEOUT_NS passes:
  * HAL_OK, HAL_E_TIMEOUT, HAL_E_IO. */
 hal_status_t hal_can_impl_wait(hal_can_bus_t bus, uint64_t timeout_ns);
+/* As hal_can_impl_wait, with ALSO[0..N_ALSO-1] (valid, started, not BUS)
+ * looked at in the same system call where the backend can (their readiness
+ * kept for their next read_nb); a backend that cannot waits on BUS alone. */
+hal_status_t hal_can_impl_wait_with(hal_can_bus_t bus, const hal_can_bus_t *also, uint32_t n_also,
+                                    uint64_t timeout_ns);
 /* Cumulative count of frames the OS dropped before they reached us (e.g.
  * SocketCAN SO_RXQ_OVFL); 0 where the backend cannot know. */
 uint32_t hal_can_impl_rx_drops(hal_can_bus_t bus);

@@ -103,10 +103,12 @@ typedef struct {
                                     in error_frames too, never change the state */
     uint32_t peers_reaped;       /* uxbus: idle, stale or surplus connections closed */
     uint32_t os_calls;           /* uxbus: socket and poll system calls for this bus */
+    uint32_t tx_peer_filtered;   /* uxbus: copies of a sent frame not sent to a peer
+                                    because its acceptance filters reject it */
 } hal_can_counters_t;
 
 /* Longest line hal_can_counters_line writes (with the NUL). */
-#define HAL_CAN_COUNTERS_LINE_MAX 400u
+#define HAL_CAN_COUNTERS_LINE_MAX 440u
 
 typedef uint8_t hal_can_bus_t; /* index into the HAL's static bus table */
 
@@ -145,6 +147,17 @@ HAL_MUST_CHECK hal_status_t hal_can_recv(hal_can_bus_t bus, hal_can_frame_t *fra
  * the OS like hal_can_poll, so after HAL_OK hal_can_recv succeeds; a loss seen
  * meanwhile is reported by the next hal_can_poll.  TIMEOUT_NS 0: just look. */
 HAL_MUST_CHECK hal_status_t hal_can_wait(hal_can_bus_t bus, uint64_t timeout_ns);
+/* hal_can_wait on BUS, with the buses ALSO[0..N_ALSO-1] (at most
+ * BOARD_CAN_MAX_BUSES - 1, not BUS) looked at in the same system call
+ * (uxbus: one ppoll over every bus; elsewhere a plain hal_can_wait): their
+ * frames are not read, but what the look found (readable, or nothing) is
+ * kept for their next hal_can_poll, which then makes no extra system call
+ * to find out.  BUS's descriptors come first in the look, so a frame sent
+ * to an ALSO bus before the frame that ends the wait on BUS is seen by it
+ * (lockstep: what a peer sends on other buses before its SYNC or ACK).
+ * Waking for an ALSO bus alone goes on waiting for BUS. */
+HAL_MUST_CHECK hal_status_t hal_can_wait_with(hal_can_bus_t bus, const hal_can_bus_t *also,
+                                              uint32_t n_also, uint64_t timeout_ns);
 HAL_MUST_CHECK hal_status_t hal_can_get_state(hal_can_bus_t bus, hal_can_state_t *state,
                                               hal_can_counters_t *counters);
 /* Every counter of C as one line "tx_frames=N tx_dropped=N ..." (names as

@@ -112,6 +112,15 @@ hal_status_t hal_can_impl_wait(hal_can_bus_t bus, uint64_t timeout_ns)
     return (p->count != 0u) ? HAL_OK : HAL_E_TIMEOUT;
 }
 
+hal_status_t hal_can_impl_wait_with(hal_can_bus_t bus, const hal_can_bus_t *also, uint32_t n_also,
+                                    uint64_t timeout_ns)
+{
+    /* In-process queues: no system call to share. */
+    (void)also;
+    (void)n_also;
+    return hal_can_impl_wait(bus, timeout_ns);
+}
+
 uint32_t hal_can_impl_rx_drops(hal_can_bus_t bus)
 {
     return hal_lb_ports[bus].drops;

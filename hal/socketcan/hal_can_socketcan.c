@@ -225,6 +225,16 @@ hal_status_t hal_can_impl_wait(hal_can_bus_t bus, uint64_t timeout_ns)
     return hal_posix_wait_readable(&hal_sc_ports[bus].fd, 1u, timeout_ns);
 }
 
+hal_status_t hal_can_impl_wait_with(hal_can_bus_t bus, const hal_can_bus_t *also, uint32_t n_also,
+                                    uint64_t timeout_ns)
+{
+    /* One CAN_RAW socket per bus, read one frame at a time: nothing to
+     * remember for the other buses; wait on BUS alone. */
+    (void)also;
+    (void)n_also;
+    return hal_can_impl_wait(bus, timeout_ns);
+}
+
 uint32_t hal_can_impl_rx_drops(hal_can_bus_t bus)
 {
     hal_sc_port_t *p = &hal_sc_ports[bus];

@@ -88,6 +88,7 @@ typedef struct {
     uint8_t listen_ready;                      /* the listener is readable (a peer is joining) */
     uint8_t have_ready;                        /* ready[] not yet consumed */
     uint8_t drained;                           /* the last fill emptied every readable connection */
+    uint8_t known_empty; /* a look along with another bus's wait found nothing (hal_ux_ppoll_with) */
     uint32_t n_no_hello;                       /* accepted connections without a hello yet */
     hal_can_frame_t rbuf[HAL_UXBUS_RBUF];      /* frames read, not yet handed out */
     uint32_t rbuf_pos;
@@ -95,9 +96,15 @@ typedef struct {
     uint32_t malformed; /* malformed records not yet reported to the shared layer */
     uint32_t reaped;    /* connections reaped or refused */
     uint32_t os_calls;  /* socket and poll system calls made for this bus */
+    uint32_t tx_filtered; /* copies not sent: the peer's acceptance filters reject them */
     uint8_t tx_batch;   /* 1: send queues, flush sends (sendmmsg per peer) */
     uint32_t txq_n;
     struct can_frame txq[HAL_UXBUS_TX_BATCH];
+    uint32_t txq_key[HAL_UXBUS_TX_BATCH]; /* id | HAL_UXBUS_FILTER_EXT, for the peers' filters */
+    hal_uxbus_filters_t own_flt;          /* our filters, sent after every hello */
+    uint8_t peer_n_flt[HAL_UXBUS_MAX_SLOTS]; /* 0: the peer accepts everything */
+    uint32_t peer_flt_id[HAL_UXBUS_MAX_SLOTS][HAL_UXBUS_FILTERS_MAX];
+    uint32_t peer_flt_mask[HAL_UXBUS_MAX_SLOTS][HAL_UXBUS_FILTERS_MAX];
     uint64_t last_ts_ns;
     char name[HAL_CAN_NAME_MAX + 1u];
     char ns[HAL_UXBUS_NS_MAX + 1u]; /* namespace prefix, fixed at open */
@@ -256,11 +263,48 @@ hal_status_t hal_can_impl_open(hal_can_bus_t bus, const char *ifname)
 
 hal_status_t hal_can_impl_set_filters(hal_can_bus_t bus, const hal_can_filter_t *flt, uint32_t n)
 {
-    /* Every member gets every frame; the shared layer filters in software. */
-    (void)bus;
-    (void)flt;
-    (void)n;
+    /* Announced to every peer after the hello: a peer sends us only what
+     * passes (the shared layer still filters in software, for frames sent
+     * before a peer has read them, and for raw writers). */
+    hal_ux_port_t *p = &hal_ux_ports[bus];
+    hal_uxbus_filters_t *r = &p->own_flt;
+    (void)memset(r, 0, sizeof(*r));
+    r->magic[0] = HAL_UXBUS_MAGIC0;
+    r->magic[1] = HAL_UXBUS_MAGIC1;
+    r->magic[2] = HAL_UXBUS_MAGIC2;
+    r->magic[3] = HAL_UXBUS_MAGIC3;
+    r->version = HAL_UXBUS_VERSION;
+    r->type = HAL_UXBUS_FILTERS;
+    r->slot = p->slot;
+    if ((flt != NULL) && (n <= HAL_UXBUS_FILTERS_MAX)) {
+        for (uint32_t i = 0u; i < n; i++) {
+            const uint32_t ext = ((flt[i].flags & HAL_CAN_FLAG_EXT) != 0u) ? HAL_UXBUS_FILTER_EXT : 0u;
+            r->flt[i].id = (flt[i].id & flt[i].mask) | ext;
+            r->flt[i].mask = flt[i].mask;
+        }
+        r->n_filters = (uint8_t)n;
+    } /* else more than a record carries: accept everything (n_filters 0) */
     return HAL_OK;
+}
+
+/* True when the peer in SLOT accepts a frame of KEY (id | EXT bit). */
+static bool hal_ux_peer_accepts(const hal_ux_port_t *p, uint32_t slot, uint32_t key)
+{
+    const uint32_t n = p->peer_n_flt[slot];
+    bool pass = (n == 0u);
+    for (uint32_t i = 0u; (i < n) && !pass; i++) {
+        const uint32_t fid = p->peer_flt_id[slot][i];
+        if (((fid & HAL_UXBUS_FILTER_EXT) == (key & HAL_UXBUS_FILTER_EXT)) &&
+            ((((fid ^ key) & ~HAL_UXBUS_FILTER_EXT) & p->peer_flt_mask[slot][i]) == 0u)) {
+            pass = true;
+        }
+    }
+    return pass;
+}
+
+static uint32_t hal_ux_key(const hal_can_frame_t *frame)
+{
+    return frame->id | (((frame->flags & HAL_CAN_FLAG_EXT) != 0u) ? HAL_UXBUS_FILTER_EXT : 0u);
 }
 
 /* Open (or replace) the connection to SLOT and introduce ourselves. */
@@ -272,7 +316,8 @@ static void hal_ux_connect(hal_ux_port_t *p, uint32_t slot, uint8_t hello_type)
         return;
     }
     hal_ux_close_fd(&p->out_fd[slot]);
-    p->os_calls += 3u; /* socket, connect, send (close on failure not counted) */
+    p->peer_n_flt[slot] = 0u; /* until that owner's filters arrive: send everything */
+    p->os_calls += 4u; /* socket, connect, send hello and filters (close on failure not counted) */
     int fd = socket(AF_UNIX, SOCK_SEQPACKET | SOCK_NONBLOCK | SOCK_CLOEXEC, 0);
     if (fd < 0) {
         return;
@@ -288,6 +333,12 @@ static void hal_ux_connect(hal_ux_port_t *p, uint32_t slot, uint8_t hello_type)
                            p->slot,
                            0u};
     if (send(fd, &h, sizeof(h), MSG_DONTWAIT | MSG_NOSIGNAL) != (ssize_t)sizeof(h)) {
+        (void)close(fd);
+        return;
+    }
+    p->own_flt.slot = p->slot;
+    if (send(fd, &p->own_flt, sizeof(p->own_flt), MSG_DONTWAIT | MSG_NOSIGNAL) !=
+        (ssize_t)sizeof(p->own_flt)) {
         (void)close(fd);
         return;
     }
@@ -433,6 +484,22 @@ static void hal_ux_take_rec(hal_ux_port_t *p, uint32_t idx, const uint8_t *buf, 
         }
         return;
     }
+    if ((len == HAL_UXBUS_FILTERS_LEN) && (p->in_slot[idx] != HAL_UXBUS_NO_SLOT)) {
+        hal_uxbus_filters_t r;
+        memcpy(&r, buf, sizeof(r));
+        if ((r.magic[0] == HAL_UXBUS_MAGIC0) && (r.magic[1] == HAL_UXBUS_MAGIC1) &&
+            (r.magic[2] == HAL_UXBUS_MAGIC2) && (r.magic[3] == HAL_UXBUS_MAGIC3) &&
+            (r.version == HAL_UXBUS_VERSION) && (r.type == HAL_UXBUS_FILTERS) &&
+            (r.slot == p->in_slot[idx]) && (r.n_filters <= HAL_UXBUS_FILTERS_MAX)) {
+            /* the peer's filters, for what we send it on out_fd[slot] */
+            for (uint32_t i = 0u; i < r.n_filters; i++) {
+                p->peer_flt_id[r.slot][i] = r.flt[i].id;
+                p->peer_flt_mask[r.slot][i] = r.flt[i].mask;
+            }
+            p->peer_n_flt[r.slot] = r.n_filters;
+            return;
+        }
+    }
     if (len == (uint32_t)sizeof(hal_uxbus_hello_t)) {
         hal_uxbus_hello_t h;
         memcpy(&h, buf, sizeof(h));
@@ -491,30 +558,54 @@ static bool hal_ux_recv_batch(hal_ux_port_t *p, uint32_t idx)
     return (uint32_t)n == room;
 }
 
-/* One ppoll over the listener and every accepted connection (TIMEOUT_NS 0:
- * just look); sets ready[] and listen_ready.  HAL_OK when something is
- * readable, HAL_E_TIMEOUT, HAL_E_IO. */
-static hal_status_t hal_ux_ppoll(hal_ux_port_t *p, uint64_t timeout_ns)
+/* Descriptors of one look: PORTS[0] is the waited port (its listener and
+ * every accepted connection); the other ports add what is not yet known
+ * readable, after it (so that what a peer sent them before the frame that
+ * wakes PORTS[0] is seen in the same scan of the kernel's poll). */
+#define HAL_UXBUS_PFD_MAX ((HAL_UXBUS_MAX_SLOTS + 1u) * BOARD_CAN_MAX_BUSES)
+static uint32_t hal_ux_pfd_build(hal_ux_port_t *const *ports, uint32_t n_ports, struct pollfd *pfd,
+                                 uint8_t *pport, uint32_t *pidx)
 {
-    struct pollfd pfd[HAL_UXBUS_MAX_SLOTS + 1u];
-    uint32_t idx[HAL_UXBUS_MAX_SLOTS + 1u];
     uint32_t n = 0u;
-    pfd[n].fd = p->listen_fd;
-    pfd[n].events = POLLIN;
-    pfd[n].revents = 0;
-    idx[n] = HAL_UXBUS_MAX_SLOTS;
-    n++;
-    for (uint32_t i = 0u; i < HAL_UXBUS_MAX_SLOTS; i++) {
-        if (p->in_fd[i] >= 0) {
-            pfd[n].fd = p->in_fd[i];
+    for (uint32_t q = 0u; q < n_ports; q++) {
+        const hal_ux_port_t *p = ports[q];
+        if ((q == 0u) || (p->listen_ready == 0u)) {
+            pfd[n].fd = p->listen_fd;
             pfd[n].events = POLLIN;
             pfd[n].revents = 0;
-            idx[n] = i;
+            pport[n] = (uint8_t)q;
+            pidx[n] = HAL_UXBUS_MAX_SLOTS;
             n++;
         }
+        for (uint32_t i = 0u; i < HAL_UXBUS_MAX_SLOTS; i++) {
+            if ((p->in_fd[i] >= 0) && ((q == 0u) || (p->ready[i] == 0u))) {
+                pfd[n].fd = p->in_fd[i];
+                pfd[n].events = POLLIN;
+                pfd[n].revents = 0;
+                pport[n] = (uint8_t)q;
+                pidx[n] = i;
+                n++;
+            }
+        }
     }
+    return n;
+}
+
+/* One ppoll over PORTS (see hal_ux_pfd_build; TIMEOUT_NS 0: just look); sets
+ * ready[], listen_ready and have_ready of each port found readable.
+ * HAL_OK when PORTS[0] is readable (the others that were not are marked
+ * known_empty: their next read makes no system call), HAL_E_TIMEOUT, HAL_E_IO.
+ * Waking for another port alone goes on waiting for PORTS[0]. */
+static hal_status_t hal_ux_ppoll_with(hal_ux_port_t *const *ports, uint32_t n_ports,
+                                      uint64_t timeout_ns)
+{
+    static struct pollfd pfd[HAL_UXBUS_PFD_MAX];
+    static uint8_t pport[HAL_UXBUS_PFD_MAX];
+    static uint32_t pidx[HAL_UXBUS_PFD_MAX];
     const uint64_t start = (timeout_ns == 0u) ? 0u : hal_ux_os_mono_ns();
-    for (uint32_t r = 0u; r < HAL_UXBUS_MAX_EINTR; r++) {
+    ports[0]->known_empty = 0u;
+    for (uint32_t r = 0u; r < (HAL_UXBUS_MAX_EINTR + HAL_UXBUS_PFD_MAX); r++) {
+        const uint32_t n = hal_ux_pfd_build(ports, n_ports, pfd, pport, pidx);
         uint64_t rem = 0u;
         if (timeout_ns != 0u) {
             const uint64_t spent = hal_ux_os_mono_ns() - start;
@@ -525,24 +616,37 @@ static hal_status_t hal_ux_ppoll(hal_ux_port_t *p, uint64_t timeout_ns)
         const uint64_t rem_ns = rem % HAL_UXBUS_NS_PER_S;
         ts.tv_sec = (time_t)rem_s;
         ts.tv_nsec = (long)rem_ns;
-        p->os_calls++;
+        ports[0]->os_calls++;
         const int rc = ppoll(pfd, (nfds_t)n, &ts, NULL);
         if (rc == 0) {
             return HAL_E_TIMEOUT;
         }
         if (rc > 0) {
+            bool woken = false;
             for (uint32_t k = 0u; k < n; k++) {
                 if (pfd[k].revents == 0) {
                     continue;
                 }
-                if (idx[k] == HAL_UXBUS_MAX_SLOTS) {
+                hal_ux_port_t *p = ports[pport[k]];
+                if (pidx[k] == HAL_UXBUS_MAX_SLOTS) {
                     p->listen_ready = 1u;
                 } else {
-                    p->ready[idx[k]] = 1u; /* POLLIN, or POLLHUP/POLLERR: the read sees it */
+                    p->ready[pidx[k]] = 1u; /* POLLIN, or POLLHUP/POLLERR: the read sees it */
                 }
+                p->have_ready = 1u;
+                p->known_empty = 0u;
+                woken = woken || (pport[k] == 0u);
             }
-            p->have_ready = 1u;
-            return HAL_OK;
+            if (woken) {
+                for (uint32_t q = 1u; q < n_ports; q++) {
+                    hal_ux_port_t *p = ports[q];
+                    if ((p->have_ready == 0u) && (p->rbuf_pos >= p->rbuf_n)) {
+                        p->known_empty = 1u; /* looked at after PORTS[0]: nothing */
+                    }
+                }
+                return HAL_OK;
+            }
+            continue; /* another bus only: its state is kept; wait on */
         }
         if (errno != EINTR) {
             hal_log("uxbus: ppoll failed: %s", strerror(errno));
@@ -550,6 +654,15 @@ static hal_status_t hal_ux_ppoll(hal_ux_port_t *p, uint64_t timeout_ns)
         }
     }
     return HAL_E_TIMEOUT;
+}
+
+/* One ppoll over the listener and every accepted connection (TIMEOUT_NS 0:
+ * just look); sets ready[] and listen_ready.  HAL_OK when something is
+ * readable, HAL_E_TIMEOUT, HAL_E_IO. */
+static hal_status_t hal_ux_ppoll(hal_ux_port_t *p, uint64_t timeout_ns)
+{
+    hal_ux_port_t *const one[1] = {p};
+    return hal_ux_ppoll_with(one, 1u, timeout_ns);
 }
 
 /* Read what the last ppoll found readable into the batch. */
@@ -596,10 +709,12 @@ static hal_status_t hal_ux_read_any(hal_ux_port_t *p, hal_can_frame_t *frame, ui
         } else {
             p->rbuf_pos = 0u;
             p->rbuf_n = 0u;
-            if ((p->have_ready == 0u) && (p->drained != 0u)) {
-                /* The fill just before emptied every readable connection:
-                 * end this drain without another ppoll; the next one looks. */
+            if ((p->have_ready == 0u) && ((p->drained != 0u) || (p->known_empty != 0u))) {
+                /* The fill just before emptied every readable connection, or
+                 * a look along with another bus's wait found nothing: end
+                 * this drain without another ppoll; the next one looks. */
                 p->drained = 0u;
+                p->known_empty = 0u;
                 done = true;
             } else if (p->have_ready == 0u) {
                 const hal_status_t ps = hal_ux_ppoll(p, 0u);
@@ -655,18 +770,41 @@ static uint32_t hal_ux_frames_from(uint32_t rec, uint32_t n)
     return left;
 }
 
-/* Send the queued frames to every peer, one sendmmsg each, the frames packed
- * into records of up to HAL_UXBUS_REC_FRAMES; *N_PEER_DROPS gets the copies
- * a full peer did not take. */
+/* The frames of the queue the peer in SLOT accepts, into OUT (the queue
+ * itself when it accepts everything); their number.  Rejected copies are
+ * counted in tx_filtered. */
+static uint32_t hal_ux_for_peer(hal_ux_port_t *p, uint32_t slot, struct can_frame *out,
+                                const struct can_frame **frames)
+{
+    const uint32_t n = p->txq_n;
+    if (p->peer_n_flt[slot] == 0u) {
+        *frames = p->txq;
+        return n;
+    }
+    uint32_t m = 0u;
+    for (uint32_t k = 0u; k < n; k++) {
+        if (hal_ux_peer_accepts(p, slot, p->txq_key[k])) {
+            out[m] = p->txq[k];
+            m++;
+        } else {
+            p->tx_filtered++;
+        }
+    }
+    *frames = out;
+    return m;
+}
+
+/* Send the queued frames to every peer, one sendmmsg each (none to a peer
+ * whose filters accept none of them), the frames packed into records of up
+ * to HAL_UXBUS_REC_FRAMES; *N_PEER_DROPS gets the copies a full peer did
+ * not take. */
 static void hal_ux_flush(hal_ux_port_t *p, uint32_t *n_peer_drops)
 {
     static struct iovec hal_ux_tx_iov[HAL_UXBUS_TX_RECS];
     static struct mmsghdr hal_ux_tx_mm[HAL_UXBUS_TX_RECS];
-    const uint32_t n = p->txq_n;
-    const uint32_t n_rec = (n + HAL_UXBUS_REC_FRAMES - 1u) / HAL_UXBUS_REC_FRAMES;
+    static struct can_frame hal_ux_txf[HAL_UXBUS_TX_BATCH]; /* one peer's share */
     uint32_t drops = 0u;
-    p->txq_n = 0u;
-    if (n == 0u) {
+    if (p->txq_n == 0u) {
         *n_peer_drops = 0u;
         return;
     }
@@ -674,6 +812,9 @@ static void hal_ux_flush(hal_ux_port_t *p, uint32_t *n_peer_drops)
         if (p->out_fd[s] < 0) {
             continue;
         }
+        const struct can_frame *frames = NULL;
+        const uint32_t n = hal_ux_for_peer(p, s, hal_ux_txf, &frames);
+        const uint32_t n_rec = (n + HAL_UXBUS_REC_FRAMES - 1u) / HAL_UXBUS_REC_FRAMES;
         uint32_t done = 0u; /* records sent */
         for (uint32_t round = 0u; (round < n_rec) && (done < n_rec); round++) {
             for (uint32_t k = done; k < n_rec; k++) {
@@ -681,7 +822,8 @@ static void hal_ux_flush(hal_ux_port_t *p, uint32_t *n_peer_drops)
                 if (in_rec > HAL_UXBUS_REC_FRAMES) {
                     in_rec = HAL_UXBUS_REC_FRAMES;
                 }
-                hal_ux_tx_iov[k].iov_base = &p->txq[(size_t)k * HAL_UXBUS_REC_FRAMES];
+                /* the kernel only reads the frames (const dropped for iovec) */
+                hal_ux_tx_iov[k].iov_base = (void *)(uintptr_t)&frames[(size_t)k * HAL_UXBUS_REC_FRAMES];
                 hal_ux_tx_iov[k].iov_len = (size_t)in_rec * sizeof(struct can_frame);
                 memset(&hal_ux_tx_mm[k], 0, sizeof(hal_ux_tx_mm[k]));
                 hal_ux_tx_mm[k].msg_hdr.msg_iov = &hal_ux_tx_iov[k];
@@ -703,6 +845,7 @@ static void hal_ux_flush(hal_ux_port_t *p, uint32_t *n_peer_drops)
             break;
         }
     }
+    p->txq_n = 0u;
     *n_peer_drops = drops;
 }
 
@@ -713,8 +856,10 @@ hal_status_t hal_can_impl_send(hal_can_bus_t bus, const hal_can_frame_t *frame,
     struct can_frame cf;
     hal_can_to_wire(frame, &cf);
     uint32_t drops = 0u;
+    const uint32_t key = hal_ux_key(frame);
     if (p->tx_batch != 0u) {
         p->txq[p->txq_n] = cf;
+        p->txq_key[p->txq_n] = key;
         p->txq_n++;
         *n_peer_drops = 0u;
         if (p->txq_n >= HAL_UXBUS_TX_BATCH) {
@@ -724,6 +869,10 @@ hal_status_t hal_can_impl_send(hal_can_bus_t bus, const hal_can_frame_t *frame,
     }
     for (uint32_t s = 0u; s < HAL_UXBUS_MAX_SLOTS; s++) {
         if (p->out_fd[s] < 0) {
+            continue;
+        }
+        if (!hal_ux_peer_accepts(p, s, key)) {
+            p->tx_filtered++; /* the peer would drop it */
             continue;
         }
         p->os_calls++;
@@ -777,6 +926,24 @@ hal_status_t hal_can_impl_wait(hal_can_bus_t bus, uint64_t timeout_ns)
     return hal_ux_ppoll(p, timeout_ns);
 }
 
+hal_status_t hal_can_impl_wait_with(hal_can_bus_t bus, const hal_can_bus_t *also, uint32_t n_also,
+                                    uint64_t timeout_ns)
+{
+    hal_ux_port_t *ports[BOARD_CAN_MAX_BUSES];
+    hal_ux_port_t *p = &hal_ux_ports[bus];
+    if ((p->rbuf_pos < p->rbuf_n) || (p->have_ready != 0u)) {
+        return HAL_OK; /* already known readable (the others are not looked at) */
+    }
+    p->drained = 0u;
+    ports[0] = p;
+    uint32_t n = 1u;
+    for (uint32_t i = 0u; (i < n_also) && (n < BOARD_CAN_MAX_BUSES); i++) {
+        ports[n] = &hal_ux_ports[also[i]];
+        n++;
+    }
+    return hal_ux_ppoll_with(ports, n, timeout_ns);
+}
+
 uint32_t hal_can_impl_rx_drops(hal_can_bus_t bus)
 {
     (void)bus;
@@ -795,6 +962,7 @@ void hal_can_impl_stats(hal_can_bus_t bus, hal_can_counters_t *cnt)
     const hal_ux_port_t *p = &hal_ux_ports[bus];
     cnt->peers_reaped = p->reaped;
     cnt->os_calls = p->os_calls;
+    cnt->tx_peer_filtered = p->tx_filtered;
 }
 
 void hal_can_impl_close(hal_can_bus_t bus)
