@@ -440,6 +440,13 @@ static void test_filters(void **state)
     assert_int_equal(c.rx_frames, 3u);
 #if defined(HAL_TEST_BACKEND_SOCKETCAN)
     assert_true(c.rx_filtered <= 3u); /* the kernel filters first */
+#elif defined(HAL_TEST_BACKEND_UXBUS)
+    /* a knows b's filters (the record after b's hello): the sender keeps
+     * the three rejected copies off the wire and counts them */
+    assert_int_equal(c.rx_filtered, 0u);
+    hal_can_counters_t ca;
+    assert_int_equal(hal_can_get_state(a, NULL, &ca), HAL_OK);
+    assert_int_equal(ca.tx_peer_filtered, 3u);
 #else
     assert_int_equal(c.rx_filtered, 3u);
 #endif
@@ -667,6 +674,7 @@ static void test_counters_line(void **state)
     c.rx_malformed = 7u;
     c.rx_rtr = 3u;
     c.os_calls = 12u;
+    c.tx_peer_filtered = 5u;
     c.tx_err_count = 255u;
     char buf[HAL_CAN_COUNTERS_LINE_MAX];
     uint32_t n = hal_can_counters_line(&c, buf, sizeof(buf));
@@ -674,15 +682,15 @@ static void test_counters_line(void **state)
     assert_non_null(strstr(buf, "tx_frames=4294967295 tx_dropped=0 "));
     assert_non_null(strstr(buf, " tx_err_count=255 "));
     assert_non_null(strstr(buf, " rx_malformed=7 rx_rtr=3 "));
-    assert_non_null(strstr(buf, " os_calls=12"));
+    assert_non_null(strstr(buf, " os_calls=12 tx_peer_filtered=5"));
     assert_non_null(strstr(buf, " peers_reaped=0 "));
     assert_non_null(strstr(buf, " bus_off_recoveries=0 peer_error_frames=0 "));
-    /* 17 fields */
+    /* 18 fields */
     uint32_t eq = 0u;
     for (uint32_t i = 0u; buf[i] != '\0'; i++) {
         eq += (buf[i] == '=') ? 1u : 0u;
     }
-    assert_int_equal(eq, 17u);
+    assert_int_equal(eq, 18u);
     char small[20];
     assert_int_equal(hal_can_counters_line(&c, small, sizeof(small)), 0u);
     assert_string_equal(small, "");

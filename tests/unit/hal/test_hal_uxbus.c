@@ -250,11 +250,15 @@ static void test_wire_format(void **state)
     assert_int_equal(hal_can_start(b), HAL_OK);
     int cfd = accept(lfd, NULL, NULL);
     assert_true(cfd >= 0);
-    uint8_t buf[64];
+    uint8_t buf[320];
     /* First record: the 8-byte hello naming slot 1, type JOIN. */
     assert_int_equal(recv(cfd, buf, sizeof(buf), 0), 8);
     const uint8_t hello[8] = {'P', 'X', 'U', 'B', HAL_UXBUS_VERSION, HAL_UXBUS_HELLO_JOIN, 1u, 0u};
     assert_memory_equal(buf, hello, 8u);
+    /* Second: its acceptance filters (none: accept everything), 264 bytes. */
+    assert_int_equal(recv(cfd, buf, sizeof(buf), 0), 264);
+    const uint8_t flt_head[8] = {'P', 'X', 'U', 'B', HAL_UXBUS_VERSION, HAL_UXBUS_FILTERS, 1u, 0u};
+    assert_memory_equal(buf, flt_head, 8u);
     /* Then one struct can_frame per record, byte for byte. */
     hal_can_frame_t f;
     memset(&f, 0, sizeof(f));
@@ -653,6 +657,94 @@ static void test_tx_batch(void **state)
     assert_int_equal(hal_can_close(b), HAL_OK);
 }
 
+/* hal_can_wait_with: one ppoll over two buses; what it found on the other
+ * bus is kept (its next poll reads with no look of its own, or knows there
+ * is nothing); readable only on the other bus does not end the wait. */
+static void up_pair(hal_can_bus_t rx, hal_can_bus_t tx, uint32_t id)
+{
+    hal_can_frame_t f = frame(id, 1u);
+    hal_can_frame_t r;
+    bool up = false;
+    for (uint32_t i = 0u; (i < 50u) && !up; i++) {
+        assert_int_equal(hal_can_send(tx, &f), HAL_OK);
+        up = await_id(rx, id, 20u * MS, &r);
+    }
+    assert_true(up);
+    nap_ns(20u * MS);
+    while ((hal_can_poll(rx, NULL) == HAL_OK) && (hal_can_recv(rx, &r) == HAL_OK)) {
+        while (hal_can_recv(rx, &r) == HAL_OK) {
+        }
+    }
+}
+
+static uint32_t calls(hal_can_bus_t b)
+{
+    hal_can_counters_t c;
+    assert_int_equal(hal_can_get_state(b, NULL, &c), HAL_OK);
+    return c.os_calls;
+}
+
+static void test_wait_with(void **state)
+{
+    (void)state;
+    char name2[48];
+    (void)snprintf(name2, sizeof(name2), "%sw", bus_name);
+    hal_can_bus_t b, c, b2, c2;
+    assert_int_equal(hal_can_open(bus_name, &b), HAL_OK);
+    assert_int_equal(hal_can_start(b), HAL_OK);
+    assert_int_equal(hal_can_open(bus_name, &c), HAL_OK);
+    assert_int_equal(hal_can_start(c), HAL_OK);
+    assert_int_equal(hal_can_open(name2, &b2), HAL_OK);
+    assert_int_equal(hal_can_start(b2), HAL_OK);
+    assert_int_equal(hal_can_open(name2, &c2), HAL_OK);
+    assert_int_equal(hal_can_start(c2), HAL_OK);
+    up_pair(b, c, 0x100u);
+    up_pair(b2, c2, 0x100u);
+    hal_can_frame_t r;
+    uint32_t n = 0u;
+    /* the other bus first, then the waited one (a peer's frames before its SYNC) */
+    hal_can_frame_t f2 = frame(0x222u, 2u);
+    hal_can_frame_t f1 = frame(0x111u, 1u);
+    assert_int_equal(hal_can_send(c2, &f2), HAL_OK);
+    assert_int_equal(hal_can_send(c, &f1), HAL_OK);
+    assert_int_equal(hal_can_wait_with(b, &b2, 1u, 1000u * MS), HAL_OK);
+    assert_int_equal(hal_can_recv(b, &r), HAL_OK);
+    assert_int_equal(r.id, 0x111u);
+    uint32_t k0 = calls(b2);
+    assert_int_equal(hal_can_poll(b2, &n), HAL_OK);
+    assert_int_equal(n, 1u);
+    assert_int_equal(calls(b2) - k0, 1u); /* the recvmmsg: the wait's look said readable */
+    assert_int_equal(hal_can_recv(b2, &r), HAL_OK);
+    assert_int_equal(r.id, 0x222u);
+    /* nothing on the other bus: its next poll knows, without a system call */
+    assert_int_equal(hal_can_poll(b2, NULL), HAL_OK); /* a look of its own, empty */
+    assert_int_equal(hal_can_send(c, &f1), HAL_OK);
+    assert_int_equal(hal_can_wait_with(b, &b2, 1u, 1000u * MS), HAL_OK);
+    assert_int_equal(hal_can_recv(b, &r), HAL_OK);
+    k0 = calls(b2);
+    assert_int_equal(hal_can_poll(b2, &n), HAL_OK);
+    assert_int_equal(n, 0u);
+    assert_int_equal(calls(b2), k0);
+    assert_int_equal(hal_can_poll(b2, &n), HAL_OK); /* that was used up: this one looks */
+    assert_int_equal(calls(b2) - k0, 1u);
+    /* readable only on the other bus: the wait goes on (here: to its
+     * timeout), and what it saw there is kept */
+    assert_int_equal(hal_can_send(c2, &f2), HAL_OK);
+    nap_ns(5u * MS);
+    assert_int_equal(hal_can_wait_with(b, &b2, 1u, 30u * MS), HAL_E_TIMEOUT);
+    k0 = calls(b2);
+    assert_int_equal(hal_can_poll(b2, &n), HAL_OK);
+    assert_int_equal(n, 1u);
+    assert_int_equal(calls(b2) - k0, 1u);
+    /* bad arguments */
+    assert_int_equal(hal_can_wait_with(b, &b, 1u, 0u), HAL_E_STATE);
+    assert_int_equal(hal_can_wait_with(b, NULL, 1u, 0u), HAL_E_INVAL);
+    assert_int_equal(hal_can_close(c2), HAL_OK);
+    assert_int_equal(hal_can_close(b2), HAL_OK);
+    assert_int_equal(hal_can_close(c), HAL_OK);
+    assert_int_equal(hal_can_close(b), HAL_OK);
+}
+
 /* A batched flush packs its frames into records of up to 16 (one wake-up of
  * the receiver per burst); a raw peer's multi-frame records are decoded
  * frame by frame; a record of 17 frames, or not a whole number of frames, is
@@ -667,7 +759,8 @@ static void test_multi_frame_records(void **state)
     int cfd = accept(lfd, NULL, NULL);
     assert_true(cfd >= 0);
     uint8_t buf[20u * 16u];
-    assert_int_equal(recv(cfd, buf, sizeof(buf), 0), 8); /* hello */
+    assert_int_equal(recv(cfd, buf, sizeof(buf), 0), 8);   /* hello */
+    assert_int_equal(recv(cfd, buf, sizeof(buf), 0), 264); /* filters */
     assert_int_equal(hal_can_set_tx_batch(b, 1u), HAL_OK);
     for (uint32_t i = 0u; i < 20u; i++) {
         hal_can_frame_t f = frame(0x200u + i, i);
@@ -737,6 +830,7 @@ int main(void)
         cmocka_unit_test_setup_teardown(test_syscalls_per_poll, setup_name, close_all),
         cmocka_unit_test_setup_teardown(test_tx_batch, setup_name, close_all),
         cmocka_unit_test_setup_teardown(test_multi_frame_records, setup_name, close_all),
+        cmocka_unit_test_setup_teardown(test_wait_with, setup_name, close_all),
     };
     return cmocka_run_group_tests_name("hal_uxbus", tests, NULL, NULL);
 }
