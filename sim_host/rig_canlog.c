@@ -100,7 +100,12 @@ int rig_canlog_open(rig_canlog_t *log, const char *path)
         return -1;
     }
     log->buf = malloc(RIG_CANLOG_BUF_BYTES); /* init only: lines collect here */
-    if (log->buf == NULL) {
+    log->q = malloc(RIG_CANLOG_QUEUE * sizeof *log->q);
+    if (log->buf == NULL || log->q == NULL) {
+        free(log->buf);
+        free(log->q);
+        log->buf = NULL;
+        log->q = NULL;
         (void)fclose(log->fp);
         log->fp = NULL;
         return -1;
@@ -118,12 +123,9 @@ static void canlog_flush(rig_canlog_t *log)
     log->used = 0u;
 }
 
-void rig_canlog_write(rig_canlog_t *log, uint64_t ts_ns, const char *iface,
-                      const hal_can_frame_t *frame)
+static void format_line(rig_canlog_t *log, uint64_t ts_ns, const char *iface,
+                        const hal_can_frame_t *frame)
 {
-    if (log->fp == NULL) {
-        return;
-    }
     if (log->used + 128u > RIG_CANLOG_BUF_BYTES) {
         canlog_flush(log);
     }
@@ -158,10 +160,35 @@ void rig_canlog_write(rig_canlog_t *log, uint64_t ts_ns, const char *iface,
     log->lines++;
 }
 
+void rig_canlog_catch_up(rig_canlog_t *log)
+{
+    for (uint32_t i = 0u; i < log->q_n; i++) {
+        const rig_canlog_entry_t *e = &log->q[i];
+        format_line(log, e->ts_ns, e->iface, &e->frame);
+    }
+    log->q_n = 0u;
+}
+
+void rig_canlog_write(rig_canlog_t *log, uint64_t ts_ns, const char *iface,
+                      const hal_can_frame_t *frame)
+{
+    if (log->fp == NULL) {
+        return;
+    }
+    if (log->q_n >= RIG_CANLOG_QUEUE) {
+        rig_canlog_catch_up(log);
+    }
+    rig_canlog_entry_t *e = &log->q[log->q_n++];
+    e->ts_ns = ts_ns;
+    e->iface = iface;
+    e->frame = *frame;
+}
+
 int rig_canlog_close(rig_canlog_t *log)
 {
     int rc = 0;
     if (log->fp != NULL) {
+        rig_canlog_catch_up(log);
         canlog_flush(log);
         if (fclose(log->fp) != 0) {
             rc = -1;
@@ -170,5 +197,8 @@ int rig_canlog_close(rig_canlog_t *log)
     }
     free(log->buf);
     log->buf = NULL;
+    free(log->q);
+    log->q = NULL;
+    log->q_n = 0u;
     return (log->write_error != 0) ? -1 : rc;
 }

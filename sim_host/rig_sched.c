@@ -6,9 +6,12 @@
  *   plant   actuators (140 Hz), engine on even k (70 Hz), sensors (140 Hz)
  *   eio_tx  sensor and control frames due in frame k (DBC rate and phase)
  *   acft_tx aircraft-bus frames due (ACFT_ENG_CMD_E1/E2, FCS_AIR_DATA)
- *   trace   one CSV line per engine
  *   sync    SIM_QUICKSTART (first frame after a quick start), then
- *           SIM_SYNC(k) on every engine bus, last
+ *           SIM_SYNC(k) on every engine bus, last of the frame's sends
+ *   trace   one CSV line per engine, and the CAN log's lines of what was
+ *           queued since the last frame (rig_canlog_catch_up): after the
+ *           SYNC, while the DECUs compute (nothing the trace reads changes
+ *           before the rig reads the answers: lockstep, rig_run.c)
  * The wait for every DECU's ACK(k) (lockstep) or the next deadline (real
  * time) is the frame loop's (rig_run.c), not a task. */
 #include <math.h>
@@ -157,6 +160,9 @@ static void task_acft_tx(void *ctx, uint64_t k)
 static void task_trace(void *ctx, uint64_t k)
 {
     rig_t *rig = ctx;
+    if (rig->have_log) {
+        rig_canlog_catch_up(&rig->log);
+    }
     for (int i = 0; i < rig->n_eng; i++) {
         rig_engine_t *e = &rig->eng[i];
         rig_trace_line(&e->trace, k, &e->pilot, &e->plant, &e->cmd, &e->eio, &e->acft_seen);
@@ -200,8 +206,8 @@ const hal_frame_task_t rig_tasks[] = {
     {"plant", task_plant, 1u, 0u, RIG_MODES_LIVE},
     {"eio_tx", task_eio_tx, 1u, 0u, RIG_MODES_ALL},
     {"acft_tx", task_acft_tx, 1u, 0u, RIG_MODES_ALL},
-    {"trace", task_trace, 1u, 0u, RIG_MODES_ALL},
     {"sync", task_sync, 1u, 0u, RIG_MODES_ALL},
+    {"trace", task_trace, 1u, 0u, RIG_MODES_ALL},
 };
 const uint32_t rig_n_tasks = (uint32_t)(sizeof rig_tasks / sizeof rig_tasks[0]);
 

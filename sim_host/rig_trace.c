@@ -43,7 +43,16 @@ char *rig_fmt_fix(char *p, double v, int dec)
     if (fabs(s) > 9.0e17) {
         s = (s > 0.0) ? 9.0e17 : -9.0e17;
     }
-    long long q = llround(s);
+    /* llround without the library call: the truncation and the fraction
+     * s - t are exact for |s| <= 9e17 (beyond 2^52 s is an integer), so
+     * this rounds half away from zero exactly as llround */
+    long long q = (long long)s;
+    const double frac = s - (double)q;
+    if (frac >= 0.5) {
+        q++;
+    } else if (frac <= -0.5) {
+        q--;
+    }
     if (q < 0) {
         *p++ = '-';
         q = -q;

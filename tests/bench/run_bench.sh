@@ -1,33 +1,50 @@
 #!/usr/bin/env bash
 # `make bench`: build the benchmark programs and run every entry of BENCHES
-# (host board, optimised build), each printing a Markdown section.  The
-# sections are assembled into docs/performance.md (the one file a benchmark
-# run writes in the source tree, on purpose: it is the record of the numbers)
-# and a copy goes to build/bench/.  Benchmarks assert nothing.
+# (host board, optimised build), each printing a Markdown section.  Each
+# section goes to build/bench/sections/<name>.md and then into its marked
+# place in docs/performance.md (tests/bench/bench_doc.py: only the text
+# between "<!-- bench <name>: begin ... -->" and "<!-- bench <name>: end -->"
+# is replaced, a section without marks is appended; the hand-written analysis
+# around the marks stays).  build/bench/performance.md holds the sections of
+# this run alone.  BENCH_ONLY=REGEX runs only the benchmarks whose path
+# matches (e.g. BENCH_ONLY='bench_rig|bench_bus_lockstep').  Benchmarks
+# assert nothing.
 set -eu
 cd "$(dirname "$0")/../.."
 JOBS=${JOBS:-$(nproc)}
 make -s -j"$JOBS" BOARD=host all unit-test >/dev/null
 make -s -j"$JOBS" BOARD=x86_uxbus all >/dev/null
 make -s -j"$JOBS" BOARD=x86_box all >/dev/null
-mkdir -p build/bench
+sec=build/bench/sections
+rm -rf "$sec"
+mkdir -p "$sec"
 out=build/bench/performance.md
 {
-    echo "# Performance"
-    echo
     echo "Measured by \`make bench\` on $(date -u +%Y-%m-%d), $(nproc) cores,"
     echo "$(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ *//'), kernel $(uname -r)."
     echo "Shared VM without a real-time kernel: wall-clock figures carry host"
     echo "noise; callgrind instruction counts are repeatable."
-    echo
-} >"$out"
+} >"$sec/header.md"
 export PSSM_ROOT=$PWD PSSM_BUILD=$PWD/build
+files=("$sec/header.md")
 for b in $(make -s BOARD=host print-BENCHES); do
-    echo "== bench $b" >&2
-    if ! "$b" >>"$out" 2>build/bench/"$(basename "$b")".err; then
-        echo "(benchmark $b failed: see build/bench/$(basename "$b").err)" >>"$out"
+    if [ -n "${BENCH_ONLY:-}" ] && ! echo "$b" | grep -Eq -- "$BENCH_ONLY"; then
+        continue
     fi
-    echo >>"$out"
+    name=$(basename "$b")
+    name=${name%.sh}
+    echo "== bench $b" >&2
+    if ! "$b" >"$sec/$name.md" 2>build/bench/"$name".err; then
+        echo "(benchmark $b failed: see build/bench/$name.err)" >>"$sec/$name.md"
+    fi
+    files+=("$sec/$name.md")
 done
-cp "$out" docs/performance.md
-echo "wrote docs/performance.md"
+{
+    echo "# Performance (this run's sections)"
+    for f in "${files[@]}"; do
+        echo
+        cat "$f"
+    done
+} >"$out"
+/usr/bin/python3 tests/bench/bench_doc.py docs/performance.md "${files[@]}"
+echo "wrote the sections of docs/performance.md ($out: this run alone)"
