@@ -14,6 +14,23 @@
 #define CANLOG_ERR_FLAG 0x20000000u
 
 static const char k_hex[] = "0123456789ABCDEF";
+static const char k_d2[] =
+    "00010203040506070809101112131415161718192021222324252627282930313233343536"
+    "37383940414243444546474849505152535455565758596061626364656667686970717273"
+    "7475767778798081828384858687888990919293949596979899";
+static char k_hex2[512]; /* byte b -> its two upper-case hex digits (filled at open) */
+
+/* V < 1000000 as six digits, two at a time. */
+static char *put_usec(char *p, uint32_t v)
+{
+    const uint32_t hi = v / 10000u;
+    const uint32_t mid = (v / 100u) % 100u;
+    const uint32_t lo = v % 100u;
+    memcpy(p, &k_d2[2u * hi], 2u);
+    memcpy(p + 2, &k_d2[2u * mid], 2u);
+    memcpy(p + 4, &k_d2[2u * lo], 2u);
+    return p + 6;
+}
 
 static char *put_dec(char *p, unsigned long long v, int width)
 {
@@ -44,9 +61,20 @@ static char *put_hex(char *p, uint32_t v, int digits)
 static int format_rest(const char *buf, char *p, uint64_t ts_ns, const char *iface, size_t ilen,
                        const hal_can_frame_t *frame);
 
+static void hex2_init(void)
+{
+    for (unsigned b = 0u; b < 256u; b++) {
+        k_hex2[2u * b] = k_hex[b >> 4];
+        k_hex2[(2u * b) + 1u] = k_hex[b & 0x0Fu];
+    }
+}
+
 int rig_canlog_format(char *buf, size_t size, uint64_t ts_ns, const char *iface,
                       const hal_can_frame_t *frame)
 {
+    if (k_hex2[0] == '\0') {
+        hex2_init();
+    }
     const size_t ilen = strlen(iface);
     /* "(" 10+ "." 6 ") " iface " " 8 "#" 16 NUL */
     if (size < 48u + ilen) {
@@ -62,7 +90,7 @@ int rig_canlog_format(char *buf, size_t size, uint64_t ts_ns, const char *iface,
 static int format_rest(const char *buf, char *p, uint64_t ts_ns, const char *iface, size_t ilen,
                        const hal_can_frame_t *frame)
 {
-    p = put_dec(p, (unsigned long long)((ts_ns % 1000000000ull) / 1000ull), 6);
+    p = put_usec(p, (uint32_t)((ts_ns % 1000000000ull) / 1000ull));
     *p++ = ')';
     *p++ = ' ';
     memcpy(p, iface, ilen);
@@ -84,8 +112,8 @@ static int format_rest(const char *buf, char *p, uint64_t ts_ns, const char *ifa
             dlc = HAL_CAN_MAX_DLC;
         }
         for (size_t i = 0u; i < dlc; i++) {
-            *p++ = k_hex[frame->data[i] >> 4];
-            *p++ = k_hex[frame->data[i] & 0x0Fu];
+            memcpy(p, &k_hex2[2u * frame->data[i]], 2u);
+            p += 2;
         }
     }
     *p = '\0';
@@ -95,6 +123,7 @@ static int format_rest(const char *buf, char *p, uint64_t ts_ns, const char *ifa
 int rig_canlog_open(rig_canlog_t *log, const char *path)
 {
     memset(log, 0, sizeof *log);
+    hex2_init();
     log->fp = fopen(path, "w");
     if (log->fp == NULL) {
         return -1;

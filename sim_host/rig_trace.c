@@ -24,9 +24,17 @@ static const char k_d2[] =
     "37383940414243444546474849505152535455565758596061626364656667686970717273"
     "7475767778798081828384858687888990919293949596979899";
 
+static char *put2(char *w, unsigned r)
+{
+    w -= 2;
+    memcpy(w, &k_d2[2u * r], 2u);
+    return w;
+}
+
 char *rig_fmt_fix(char *p, double v, int dec)
 {
     static const double k_scale[] = {1.0, 10.0, 100.0, 1000.0, 10000.0, 100000.0, 1000000.0};
+    static const unsigned long long k_pow10[] = {1u, 10u, 100u, 1000u, 10000u, 100000u, 1000000u};
     if (!isfinite(v)) {
         *p++ = 'n';
         *p++ = 'a';
@@ -57,33 +65,39 @@ char *rig_fmt_fix(char *p, double v, int dec)
         *p++ = '-';
         q = -q;
     }
-    /* digits, least significant first, two at a time */
-    char tmp[24];
-    int n = 0;
+    /* written from the right, two digits at a time: the DEC fraction
+     * digits, the point, then the integer part (at least one digit) */
+    char tmp[32];
+    char *const end = tmp + sizeof tmp;
+    char *w = end;
     unsigned long long u = (unsigned long long)q;
+    if (dec > 0) {
+        const unsigned long long ip = u / k_pow10[dec];
+        unsigned fp = (unsigned)(u - (ip * k_pow10[dec]));
+        int left = dec;
+        while (left >= 2) {
+            w = put2(w, fp % 100u);
+            fp /= 100u;
+            left -= 2;
+        }
+        if (left != 0) {
+            *--w = (char)('0' + (int)fp);
+        }
+        *--w = '.';
+        u = ip;
+    }
     while (u >= 100u) {
-        const size_t r = (size_t)(u % 100u);
+        w = put2(w, (unsigned)(u % 100u));
         u /= 100u;
-        tmp[n++] = k_d2[(2u * r) + 1u];
-        tmp[n++] = k_d2[2u * r];
     }
     if (u >= 10u) {
-        const size_t r = (size_t)u;
-        tmp[n++] = k_d2[(2u * r) + 1u];
-        tmp[n++] = k_d2[2u * r];
+        w = put2(w, (unsigned)u);
     } else {
-        tmp[n++] = (char)('0' + (int)u);
+        *--w = (char)('0' + (int)u);
     }
-    while (n <= dec) {
-        tmp[n++] = '0';
-    }
-    for (int i = n - 1; i >= 0; i--) {
-        *p++ = tmp[i];
-        if (i == dec && dec > 0) {
-            *p++ = '.';
-        }
-    }
-    return p;
+    const size_t n = (size_t)(end - w);
+    memcpy(p, w, n);
+    return p + n;
 }
 
 int rig_trace_open(rig_trace_t *t, const char *path)

@@ -43,6 +43,44 @@ static uint8_t ref_e2e_crc(const uint8_t *frame, size_t len, uint16_t data_id)
     return (uint8_t)(crc ^ 0xFFu);
 }
 
+/* The table-driven CRC equals the bitwise definition (poly 0x1D, init and
+ * xorout 0xFF) on every 1- and 2-byte input and on pseudo-random frames of
+ * 3..8 bytes. */
+static uint8_t crc8_bitwise(const uint8_t *d, size_t n)
+{
+    uint8_t c = 0xFFu;
+    for (size_t i = 0u; i < n; i++) {
+        c = (uint8_t)(c ^ d[i]);
+        for (unsigned b = 0u; b < 8u; b++) {
+            c = ((c & 0x80u) != 0u) ? (uint8_t)((uint8_t)(c << 1u) ^ 0x1Du) : (uint8_t)(c << 1u);
+        }
+    }
+    return (uint8_t)(c ^ 0xFFu);
+}
+
+static void test_crc8_table_matches_bitwise(void **state)
+{
+    (void)state;
+    uint8_t d[8];
+    for (unsigned a = 0u; a < 256u; a++) {
+        d[0] = (uint8_t)a;
+        assert_int_equal(pssm_e2e_crc8_j1850(d, 1u), crc8_bitwise(d, 1u));
+        for (unsigned b = 0u; b < 256u; b++) {
+            d[1] = (uint8_t)b;
+            assert_int_equal(pssm_e2e_crc8_j1850(d, 2u), crc8_bitwise(d, 2u));
+        }
+    }
+    uint32_t x = 12345u;
+    for (unsigned k = 0u; k < 20000u; k++) {
+        const size_t n = 3u + (k % 6u);
+        for (size_t i = 0u; i < n; i++) {
+            x = x * 1103515245u + 12345u;
+            d[i] = (uint8_t)(x >> 16);
+        }
+        assert_int_equal(pssm_e2e_crc8_j1850(d, n), crc8_bitwise(d, n));
+    }
+}
+
 static void test_crc8_check_value(void **state)
 {
     (void)state;
@@ -453,6 +491,7 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_crc8_check_value),
+        cmocka_unit_test(test_crc8_table_matches_bitwise),
         cmocka_unit_test(test_crc_matches_reference),
         cmocka_unit_test(test_protect_counter_sequence),
         cmocka_unit_test_setup(test_rx_in_sequence, setup_decu),
