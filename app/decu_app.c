@@ -607,8 +607,9 @@ int decu_app_lockstep_frame(decu_app_t *app, uint64_t timeout_ns)
      * rig sends it before SIM_SYNC): its receive task then knows what is
      * there without a look of its own. */
     if (!e->sync_pending) {
-        const hal_status_t st = app->acft.open ? hal_can_wait_with(e->bus, &app->acft.bus, 1u, timeout_ns)
-                                               : hal_can_wait(e->bus, timeout_ns);
+        const hal_status_t st = app->acft.open
+                                    ? hal_can_wait_with(e->bus, &app->acft.bus, 1u, timeout_ns)
+                                    : hal_can_wait(e->bus, timeout_ns);
         if (st == HAL_E_TIMEOUT) {
             app->last_sync_ns = hal_time_mono_ns();
             sync_lost(app);

@@ -26,9 +26,9 @@ static char *put_usec(char *p, uint32_t v)
     const uint32_t hi = v / 10000u;
     const uint32_t mid = (v / 100u) % 100u;
     const uint32_t lo = v % 100u;
-    memcpy(p, &k_d2[2u * hi], 2u);
-    memcpy(p + 2, &k_d2[2u * mid], 2u);
-    memcpy(p + 4, &k_d2[2u * lo], 2u);
+    memcpy(p, &k_d2[(size_t)2u * hi], 2u);
+    memcpy(p + 2, &k_d2[(size_t)2u * mid], 2u);
+    memcpy(p + 4, &k_d2[(size_t)2u * lo], 2u);
     return p + 6;
 }
 
@@ -64,8 +64,8 @@ static int format_rest(const char *buf, char *p, uint64_t ts_ns, const char *ifa
 static void hex2_init(void)
 {
     for (unsigned b = 0u; b < 256u; b++) {
-        k_hex2[2u * b] = k_hex[b >> 4];
-        k_hex2[(2u * b) + 1u] = k_hex[b & 0x0Fu];
+        k_hex2[(size_t)2u * b] = k_hex[b >> 4];
+        k_hex2[((size_t)2u * b) + 1u] = k_hex[b & 0x0Fu];
     }
 }
 
@@ -112,7 +112,7 @@ static int format_rest(const char *buf, char *p, uint64_t ts_ns, const char *ifa
             dlc = HAL_CAN_MAX_DLC;
         }
         for (size_t i = 0u; i < dlc; i++) {
-            memcpy(p, &k_hex2[2u * frame->data[i]], 2u);
+            memcpy(p, &k_hex2[(size_t)2u * frame->data[i]], 2u);
             p += 2;
         }
     }

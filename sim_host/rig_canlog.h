@@ -21,7 +21,7 @@
 #include "hal_can.h"
 
 #define RIG_CANLOG_BUF_BYTES (1u << 20) /* lines collect here: one write per MiB */
-#define RIG_CANLOG_QUEUE     512u      /* frames queued before they are formatted */
+#define RIG_CANLOG_QUEUE     512u       /* frames queued before they are formatted */
 
 typedef struct {
     uint64_t ts_ns;
@@ -40,7 +40,7 @@ typedef struct {
     char sec_txt[24];
     uint8_t sec_len;
     bool have_sec;
-    int write_error; /* errno of the first failed write, 0 when none */
+    int write_error;       /* errno of the first failed write, 0 when none */
     rig_canlog_entry_t *q; /* RIG_CANLOG_QUEUE entries (allocated at open) */
     uint32_t q_n;
 } rig_canlog_t;

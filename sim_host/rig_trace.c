@@ -27,7 +27,7 @@ static const char k_d2[] =
 static char *put2(char *w, unsigned r)
 {
     w -= 2;
-    memcpy(w, &k_d2[2u * r], 2u);
+    memcpy(w, &k_d2[(size_t)2u * r], 2u);
     return w;
 }
 
@@ -72,8 +72,9 @@ char *rig_fmt_fix(char *p, double v, int dec)
     char *w = end;
     unsigned long long u = (unsigned long long)q;
     if (dec > 0) {
-        const unsigned long long ip = u / k_pow10[dec];
-        unsigned fp = (unsigned)(u - (ip * k_pow10[dec]));
+        const unsigned long long pw = k_pow10[(size_t)dec]; /* dec is 1..6 here */
+        const unsigned long long ip = u / pw;
+        unsigned fp = (unsigned)(u - (ip * pw));
         int left = dec;
         while (left >= 2) {
             w = put2(w, fp % 100u);

@@ -453,8 +453,8 @@ hal_status_t hal_can_recv(hal_can_bus_t bus, hal_can_frame_t *frame)
 }
 
 /* hal_can_wait and hal_can_wait_with (N_ALSO 0: the plain wait). */
-static hal_status_t hal_can_wait_impl(hal_can_bus_t bus, const hal_can_bus_t *also,
-                                      uint32_t n_also, uint64_t timeout_ns)
+static hal_status_t hal_can_wait_impl(hal_can_bus_t bus, const hal_can_bus_t *also, uint32_t n_also,
+                                      uint64_t timeout_ns)
 {
     hal_can_bus_entry_t *e = hal_can_entry(bus);
     if (e == NULL) {

@@ -88,20 +88,21 @@ typedef struct {
     uint8_t listen_ready;                      /* the listener is readable (a peer is joining) */
     uint8_t have_ready;                        /* ready[] not yet consumed */
     uint8_t drained;                           /* the last fill emptied every readable connection */
-    uint8_t known_empty; /* a look along with another bus's wait found nothing (hal_ux_ppoll_with) */
-    uint32_t n_no_hello;                       /* accepted connections without a hello yet */
-    hal_can_frame_t rbuf[HAL_UXBUS_RBUF];      /* frames read, not yet handed out */
+    uint8_t
+        known_empty; /* a look along with another bus's wait found nothing (hal_ux_ppoll_with) */
+    uint32_t n_no_hello;                  /* accepted connections without a hello yet */
+    hal_can_frame_t rbuf[HAL_UXBUS_RBUF]; /* frames read, not yet handed out */
     uint32_t rbuf_pos;
     uint32_t rbuf_n;
-    uint32_t malformed; /* malformed records not yet reported to the shared layer */
-    uint32_t reaped;    /* connections reaped or refused */
-    uint32_t os_calls;  /* socket and poll system calls made for this bus */
+    uint32_t malformed;   /* malformed records not yet reported to the shared layer */
+    uint32_t reaped;      /* connections reaped or refused */
+    uint32_t os_calls;    /* socket and poll system calls made for this bus */
     uint32_t tx_filtered; /* copies not sent: the peer's acceptance filters reject them */
-    uint8_t tx_batch;   /* 1: send queues, flush sends (sendmmsg per peer) */
+    uint8_t tx_batch;     /* 1: send queues, flush sends (sendmmsg per peer) */
     uint32_t txq_n;
     struct can_frame txq[HAL_UXBUS_TX_BATCH];
-    uint32_t txq_key[HAL_UXBUS_TX_BATCH]; /* id | HAL_UXBUS_FILTER_EXT, for the peers' filters */
-    hal_uxbus_filters_t own_flt;          /* our filters, sent after every hello */
+    uint32_t txq_key[HAL_UXBUS_TX_BATCH];    /* id | HAL_UXBUS_FILTER_EXT, for the peers' filters */
+    hal_uxbus_filters_t own_flt;             /* our filters, sent after every hello */
     uint8_t peer_n_flt[HAL_UXBUS_MAX_SLOTS]; /* 0: the peer accepts everything */
     uint32_t peer_flt_id[HAL_UXBUS_MAX_SLOTS][HAL_UXBUS_FILTERS_MAX];
     uint32_t peer_flt_mask[HAL_UXBUS_MAX_SLOTS][HAL_UXBUS_FILTERS_MAX];
@@ -278,7 +279,8 @@ hal_status_t hal_can_impl_set_filters(hal_can_bus_t bus, const hal_can_filter_t 
     r->slot = p->slot;
     if ((flt != NULL) && (n <= HAL_UXBUS_FILTERS_MAX)) {
         for (uint32_t i = 0u; i < n; i++) {
-            const uint32_t ext = ((flt[i].flags & HAL_CAN_FLAG_EXT) != 0u) ? HAL_UXBUS_FILTER_EXT : 0u;
+            const uint32_t ext =
+                ((flt[i].flags & HAL_CAN_FLAG_EXT) != 0u) ? HAL_UXBUS_FILTER_EXT : 0u;
             r->flt[i].id = (flt[i].id & flt[i].mask) | ext;
             r->flt[i].mask = flt[i].mask;
         }
@@ -774,7 +776,7 @@ static uint32_t hal_ux_frames_from(uint32_t rec, uint32_t n)
  * itself when it accepts everything); their number.  Rejected copies are
  * counted in tx_filtered. */
 static uint32_t hal_ux_for_peer(hal_ux_port_t *p, uint32_t slot, struct can_frame *out,
-                                const struct can_frame **frames)
+                                struct can_frame **frames)
 {
     const uint32_t n = p->txq_n;
     if (p->peer_n_flt[slot] == 0u) {
@@ -812,7 +814,7 @@ static void hal_ux_flush(hal_ux_port_t *p, uint32_t *n_peer_drops)
         if (p->out_fd[s] < 0) {
             continue;
         }
-        const struct can_frame *frames = NULL;
+        struct can_frame *frames = NULL;
         const uint32_t n = hal_ux_for_peer(p, s, hal_ux_txf, &frames);
         const uint32_t n_rec = (n + HAL_UXBUS_REC_FRAMES - 1u) / HAL_UXBUS_REC_FRAMES;
         uint32_t done = 0u; /* records sent */
@@ -822,8 +824,7 @@ static void hal_ux_flush(hal_ux_port_t *p, uint32_t *n_peer_drops)
                 if (in_rec > HAL_UXBUS_REC_FRAMES) {
                     in_rec = HAL_UXBUS_REC_FRAMES;
                 }
-                /* the kernel only reads the frames (const dropped for iovec) */
-                hal_ux_tx_iov[k].iov_base = (void *)(uintptr_t)&frames[(size_t)k * HAL_UXBUS_REC_FRAMES];
+                hal_ux_tx_iov[k].iov_base = &frames[(size_t)k * HAL_UXBUS_REC_FRAMES];
                 hal_ux_tx_iov[k].iov_len = (size_t)in_rec * sizeof(struct can_frame);
                 memset(&hal_ux_tx_mm[k], 0, sizeof(hal_ux_tx_mm[k]));
                 hal_ux_tx_mm[k].msg_hdr.msg_iov = &hal_ux_tx_iov[k];

@@ -19,14 +19,9 @@ sec=build/bench/sections
 rm -rf "$sec"
 mkdir -p "$sec"
 out=build/bench/performance.md
-{
-    echo "Measured by \`make bench\` on $(date -u +%Y-%m-%d), $(nproc) cores,"
-    echo "$(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ *//'), kernel $(uname -r)."
-    echo "Shared VM without a real-time kernel: wall-clock figures carry host"
-    echo "noise; callgrind instruction counts are repeatable."
-} >"$sec/header.md"
 export PSSM_ROOT=$PWD PSSM_BUILD=$PWD/build
 files=("$sec/header.md")
+names=
 for b in $(make -s BOARD=host print-BENCHES); do
     if [ -n "${BENCH_ONLY:-}" ] && ! echo "$b" | grep -Eq -- "$BENCH_ONLY"; then
         continue
@@ -38,7 +33,15 @@ for b in $(make -s BOARD=host print-BENCHES); do
         echo "(benchmark $b failed: see build/bench/$name.err)" >>"$sec/$name.md"
     fi
     files+=("$sec/$name.md")
+    names="$names $name"
 done
+{
+    echo "The sections between \`<!-- bench NAME -->\` marks are written by \`make bench\`"
+    echo "(tests/bench/run_bench.sh; the text around them is kept). The last run, on"
+    echo "$(date -u +%Y-%m-%d) ($(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ *//'), kernel $(uname -r)),"
+    echo "wrote:$names.  Shared VM without a real-time kernel: wall-clock figures carry"
+    echo "host noise; callgrind instruction counts are repeatable."
+} >"$sec/header.md"
 {
     echo "# Performance (this run's sections)"
     for f in "${files[@]}"; do
