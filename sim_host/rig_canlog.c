@@ -14,6 +14,23 @@
 #define CANLOG_ERR_FLAG 0x20000000u
 
 static const char k_hex[] = "0123456789ABCDEF";
+static const char k_d2[] =
+    "00010203040506070809101112131415161718192021222324252627282930313233343536"
+    "37383940414243444546474849505152535455565758596061626364656667686970717273"
+    "7475767778798081828384858687888990919293949596979899";
+static char k_hex2[512]; /* byte b -> its two upper-case hex digits (filled at open) */
+
+/* V < 1000000 as six digits, two at a time. */
+static char *put_usec(char *p, uint32_t v)
+{
+    const uint32_t hi = v / 10000u;
+    const uint32_t mid = (v / 100u) % 100u;
+    const uint32_t lo = v % 100u;
+    memcpy(p, &k_d2[(size_t)2u * hi], 2u);
+    memcpy(p + 2, &k_d2[(size_t)2u * mid], 2u);
+    memcpy(p + 4, &k_d2[(size_t)2u * lo], 2u);
+    return p + 6;
+}
 
 static char *put_dec(char *p, unsigned long long v, int width)
 {
@@ -44,9 +61,20 @@ static char *put_hex(char *p, uint32_t v, int digits)
 static int format_rest(const char *buf, char *p, uint64_t ts_ns, const char *iface, size_t ilen,
                        const hal_can_frame_t *frame);
 
+static void hex2_init(void)
+{
+    for (unsigned b = 0u; b < 256u; b++) {
+        k_hex2[(size_t)2u * b] = k_hex[b >> 4];
+        k_hex2[((size_t)2u * b) + 1u] = k_hex[b & 0x0Fu];
+    }
+}
+
 int rig_canlog_format(char *buf, size_t size, uint64_t ts_ns, const char *iface,
                       const hal_can_frame_t *frame)
 {
+    if (k_hex2[0] == '\0') {
+        hex2_init();
+    }
     const size_t ilen = strlen(iface);
     /* "(" 10+ "." 6 ") " iface " " 8 "#" 16 NUL */
     if (size < 48u + ilen) {
@@ -62,7 +90,7 @@ int rig_canlog_format(char *buf, size_t size, uint64_t ts_ns, const char *iface,
 static int format_rest(const char *buf, char *p, uint64_t ts_ns, const char *iface, size_t ilen,
                        const hal_can_frame_t *frame)
 {
-    p = put_dec(p, (unsigned long long)((ts_ns % 1000000000ull) / 1000ull), 6);
+    p = put_usec(p, (uint32_t)((ts_ns % 1000000000ull) / 1000ull));
     *p++ = ')';
     *p++ = ' ';
     memcpy(p, iface, ilen);
@@ -84,8 +112,8 @@ static int format_rest(const char *buf, char *p, uint64_t ts_ns, const char *ifa
             dlc = HAL_CAN_MAX_DLC;
         }
         for (size_t i = 0u; i < dlc; i++) {
-            *p++ = k_hex[frame->data[i] >> 4];
-            *p++ = k_hex[frame->data[i] & 0x0Fu];
+            memcpy(p, &k_hex2[(size_t)2u * frame->data[i]], 2u);
+            p += 2;
         }
     }
     *p = '\0';
@@ -95,12 +123,18 @@ static int format_rest(const char *buf, char *p, uint64_t ts_ns, const char *ifa
 int rig_canlog_open(rig_canlog_t *log, const char *path)
 {
     memset(log, 0, sizeof *log);
+    hex2_init();
     log->fp = fopen(path, "w");
     if (log->fp == NULL) {
         return -1;
     }
     log->buf = malloc(RIG_CANLOG_BUF_BYTES); /* init only: lines collect here */
-    if (log->buf == NULL) {
+    log->q = malloc(RIG_CANLOG_QUEUE * sizeof *log->q);
+    if (log->buf == NULL || log->q == NULL) {
+        free(log->buf);
+        free(log->q);
+        log->buf = NULL;
+        log->q = NULL;
         (void)fclose(log->fp);
         log->fp = NULL;
         return -1;
@@ -118,12 +152,9 @@ static void canlog_flush(rig_canlog_t *log)
     log->used = 0u;
 }
 
-void rig_canlog_write(rig_canlog_t *log, uint64_t ts_ns, const char *iface,
-                      const hal_can_frame_t *frame)
+static void format_line(rig_canlog_t *log, uint64_t ts_ns, const char *iface,
+                        const hal_can_frame_t *frame)
 {
-    if (log->fp == NULL) {
-        return;
-    }
     if (log->used + 128u > RIG_CANLOG_BUF_BYTES) {
         canlog_flush(log);
     }
@@ -158,10 +189,35 @@ void rig_canlog_write(rig_canlog_t *log, uint64_t ts_ns, const char *iface,
     log->lines++;
 }
 
+void rig_canlog_catch_up(rig_canlog_t *log)
+{
+    for (uint32_t i = 0u; i < log->q_n; i++) {
+        const rig_canlog_entry_t *e = &log->q[i];
+        format_line(log, e->ts_ns, e->iface, &e->frame);
+    }
+    log->q_n = 0u;
+}
+
+void rig_canlog_write(rig_canlog_t *log, uint64_t ts_ns, const char *iface,
+                      const hal_can_frame_t *frame)
+{
+    if (log->fp == NULL) {
+        return;
+    }
+    if (log->q_n >= RIG_CANLOG_QUEUE) {
+        rig_canlog_catch_up(log);
+    }
+    rig_canlog_entry_t *e = &log->q[log->q_n++];
+    e->ts_ns = ts_ns;
+    e->iface = iface;
+    e->frame = *frame;
+}
+
 int rig_canlog_close(rig_canlog_t *log)
 {
     int rc = 0;
     if (log->fp != NULL) {
+        rig_canlog_catch_up(log);
         canlog_flush(log);
         if (fclose(log->fp) != 0) {
             rc = -1;
@@ -170,5 +226,8 @@ int rig_canlog_close(rig_canlog_t *log)
     }
     free(log->buf);
     log->buf = NULL;
+    free(log->q);
+    log->q = NULL;
+    log->q_n = 0u;
     return (log->write_error != 0) ? -1 : rc;
 }
