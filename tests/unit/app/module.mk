@@ -18,6 +18,9 @@ $(call objs,tests/unit/app/test_decu_pure_io.c): EXTRA_CFLAGS := $(APP_TEST_CFLA
 # Monitoring (MON lane): fault memory and sensor validation.
 $(eval $(call unit_test,test_decu_mon,tests/unit/app/test_decu_mon.c,$(APP_PURE_LIBS),-lm))
 $(call objs,tests/unit/app/test_decu_mon.c): EXTRA_CFLAGS := $(APP_TEST_CFLAGS)
+# Event monitor protections (MEVT lane): hot start, overspeed, over-temperature, P3 classifier.
+$(eval $(call unit_test,test_decu_mon_evt,tests/unit/app/test_decu_mon_evt.c,$(APP_PURE_LIBS),-lm))
+$(call objs,tests/unit/app/test_decu_mon_evt.c): EXTRA_CFLAGS := $(APP_TEST_CFLAGS)
 # EMU (life usage, vibration and oil monitoring) against the test's own parameters.
 $(eval $(call unit_test,test_decu_emu,tests/unit/app/test_decu_emu.c,$(APP_PURE_LIBS),-lm))
 $(call objs,tests/unit/app/test_decu_emu.c): EXTRA_CFLAGS := $(APP_TEST_CFLAGS)
