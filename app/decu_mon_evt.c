@@ -492,10 +492,14 @@ static void overspeed_step(decu_mon_evt_t *e, const decu_mon_evt_params_t *p, co
         e->warn_n2_os = true;
         record(f, DECU_FAULT_EVT_N2_OVERSPEED, frame, ff, "N2 overspeed: fuel dip");
     }
-    if (e->warn_n1_os && (!n1_ok || (m->n1_pct < (p->n1_max_pct + 2.0f)))) {
+    /* the warning of the spool that tripped the shut-off stays until the
+     * pilot's master off (the cockpit shows why the engine stopped) */
+    const bool held1 = e->os_shutoff && (e->os_spool == 1u);
+    const bool held2 = e->os_shutoff && (e->os_spool == 2u);
+    if (e->warn_n1_os && !held1 && (!n1_ok || (m->n1_pct < (p->n1_max_pct + 2.0f)))) {
         e->warn_n1_os = false;
     }
-    if (e->warn_n2_os && (!n2_ok || (m->n2_pct < (p->n2_max_pct + 2.0f)))) {
+    if (e->warn_n2_os && !held2 && (!n2_ok || (m->n2_pct < (p->n2_max_pct + 2.0f)))) {
         e->warn_n2_os = false;
     }
     e->os_dip = e->warn_n1_os || e->warn_n2_os;
@@ -509,9 +513,11 @@ static void overspeed_step(decu_mon_evt_t *e, const decu_mon_evt_params_t *p, co
         e->fuel_cut = true;
         if (e->cut2_frames >= EVT_OS_FRAMES) {
             e->os_spool = 2u;
+            e->warn_n2_os = true;
             record(f, DECU_FAULT_EVT_N2_OVERSPEED, frame, ff, "N2 overspeed");
         } else {
             e->os_spool = 1u;
+            e->warn_n1_os = true;
             record(f, DECU_FAULT_EVT_N1_OVERSPEED, frame, ff, "N1 overspeed");
         }
         record(f, DECU_FAULT_EVT_OS_SHUTOFF, frame, ff,

@@ -137,6 +137,7 @@ def overspeed(n, spool, k0, other_max):
         c.check(max(f_(x, col) for x in r) < 120.0, "N%d peak not below 120 %%" % spool)
         c.check(f_(r[min(f + 140, len(r) - 1)], col) < 100.0, "N%d not below 100 %% 1 s after the shut-off" % spool)
         c.check(all(x["eng_state"] in ("4", "6") for x in r[f + 10:]), "engine state not SHUTDOWN/WINDMILL after")
+        c.check(all(int(float(x["decu_warn"])) & bit for x in r[f + 30:]), "overspeed warning not held after the shut-off")
     c.done()
 
 

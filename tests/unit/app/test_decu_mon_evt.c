@@ -169,10 +169,13 @@ static void test_overspeed_n2_shutoff(void **state)
     g.m.n2_pct = 60.0f;
     step(100u);
     assert_true(g.e.hpsov_shut);
-    assert_false(g.e.ign_on); /* no auto-relight */
+    assert_true(g.e.warn_n2_os); /* the cockpit shows why */
+    assert_false(g.e.ign_on);    /* no auto-relight */
     g.c.master_on = false;
     step(1u);
     assert_false(g.e.hpsov_shut);
+    step(1u);
+    assert_false(g.e.warn_n2_os);
 }
 
 static void test_overspeed_not_on_synthesised_speed(void **state)
