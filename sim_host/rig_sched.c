@@ -6,9 +6,12 @@
  *   plant   actuators (140 Hz), engine on even k (70 Hz), sensors (140 Hz)
  *   eio_tx  sensor and control frames due in frame k (DBC rate and phase)
  *   acft_tx aircraft-bus frames due (ACFT_ENG_CMD_E1/E2, FCS_AIR_DATA)
- *   trace   one CSV line per engine
  *   sync    SIM_QUICKSTART (first frame after a quick start), then
- *           SIM_SYNC(k) on every engine bus, last
+ *           SIM_SYNC(k) on every engine bus, last of the frame's sends
+ *   trace   one CSV line per engine, and the CAN log's lines of what was
+ *           queued since the last frame (rig_canlog_catch_up): after the
+ *           SYNC, while the DECUs compute (nothing the trace reads changes
+ *           before the rig reads the answers: lockstep, rig_run.c)
  * The wait for every DECU's ACK(k) (lockstep) or the next deadline (real
  * time) is the frame loop's (rig_run.c), not a task. */
 #include <math.h>
@@ -63,9 +66,13 @@ static void task_apply(void *ctx, uint64_t k)
     rig_t *rig = ctx;
     for (int i = 0; i < rig->n_eng; i++) {
         rig_engine_t *e = &rig->eng[i];
-        /* lockstep: everything arrived before ACK(k-1) and was drained while
-         * waiting for it; real time: this is the sample (held until the next) */
-        if (rig_eio_drain(&e->eio, (uint32_t)k) != 0) {
+        /* lockstep: everything arrived before ACK(k-1) and was read while
+         * waiting for it (a DECU sends nothing of frame k-1 after its ACK):
+         * the queue, no look at the OS; frame 0 and real time: this is the
+         * sample (held until the next) */
+        const bool queued = rig->clock == RIG_CLOCK_LOCKSTEP && k > 0u;
+        if ((queued ? rig_eio_drain_queued(&e->eio, (uint32_t)k)
+                    : rig_eio_drain(&e->eio, (uint32_t)k)) != 0) {
             rig_fail(rig, "engine %d: receive on '%s' failed", i + 1, e->ifname);
         }
         rig_eio_cmd(&e->eio, (uint32_t)k, &e->cmd);
@@ -153,6 +160,9 @@ static void task_acft_tx(void *ctx, uint64_t k)
 static void task_trace(void *ctx, uint64_t k)
 {
     rig_t *rig = ctx;
+    if (rig->have_log) {
+        rig_canlog_catch_up(&rig->log);
+    }
     for (int i = 0; i < rig->n_eng; i++) {
         rig_engine_t *e = &rig->eng[i];
         rig_trace_line(&e->trace, k, &e->pilot, &e->plant, &e->cmd, &e->eio, &e->acft_seen);
@@ -196,8 +206,8 @@ const hal_frame_task_t rig_tasks[] = {
     {"plant", task_plant, 1u, 0u, RIG_MODES_LIVE},
     {"eio_tx", task_eio_tx, 1u, 0u, RIG_MODES_ALL},
     {"acft_tx", task_acft_tx, 1u, 0u, RIG_MODES_ALL},
-    {"trace", task_trace, 1u, 0u, RIG_MODES_ALL},
     {"sync", task_sync, 1u, 0u, RIG_MODES_ALL},
+    {"trace", task_trace, 1u, 0u, RIG_MODES_ALL},
 };
 const uint32_t rig_n_tasks = (uint32_t)(sizeof rig_tasks / sizeof rig_tasks[0]);
 
