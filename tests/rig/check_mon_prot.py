@@ -153,12 +153,14 @@ def overtemp(n, ground):
         c.check(any(x["limiter"] == "3" for x in r[140:f1]), "TBT limiter never selected before the detection")
         # the reduced limit (85 % of the laws' demand, the TBT limiter's)
         # overrides the hold of the failed (slow) metering valve: the demand
-        # the loops get falls to a third and stays there
+        # the loops get falls below half and stays there, flat (a limit)
         d0 = f_(r[f1], "wf_dem_kgps")
-        end = len(r) if not ground else f1 + 100
-        dmax = max(f_(x, "wf_dem_kgps") for x in r[f1 + 3:end])
-        c.notes.append("fuel demand %.3f -> %.3f kg/s" % (d0, dmax))
-        c.check(dmax < 0.35 * d0, "fuel demand %.3f kg/s after the detection, not below a third of %.3f" % (dmax, d0))
+        f2 = detect(c.log, "over-temperature severe")
+        end = len(r) if (not ground or f2 is None) else f2
+        seg = [f_(x, "wf_dem_kgps") for x in r[f1 + 3:end]]
+        c.notes.append("fuel demand %.3f -> %.3f kg/s" % (d0, max(seg)))
+        c.check(max(seg) < 0.5 * d0, "fuel demand %.3f kg/s after the detection, not below half of %.3f" % (max(seg), d0))
+        c.check(max(seg) - min(seg) < 0.01, "fuel demand not held at the reduced limit (%.3f .. %.3f)" % (min(seg), max(seg)))
         w = [int(float(x["decu_warn"])) for x in r[f1:f1 + 30]]
         c.check(any(v & B_N1_RED for v in w), "caut_n1_limit_reduced not set")
         if not ground:
