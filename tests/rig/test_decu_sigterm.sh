@@ -16,7 +16,10 @@ ROOT=${PSSM_ROOT:-$(cd "$(dirname "$0")/../.." && pwd)}
 BUILD=${PSSM_BUILD:-$ROOT/build}
 BIN=$BUILD/x86_uxbus/bin
 OUT=$BUILD/artifacts/decu_sigterm
-BOUND_MS=${BOUND_MS:-300}
+# 2 s: a quiet machine stops in about 50 ms (the wait's 20 ms slices); the
+# bound leaves room for a loaded 2-core machine (328 ms seen at load 10) and
+# still fails the unfixed box, which sleeps out its 10 s sync timeout.
+BOUND_MS=${BOUND_MS:-2000}
 rm -rf "$OUT"; mkdir -p "$OUT"
 cd "$ROOT"
 export PSSM_UXBUS_NAMESPACE="decusig$$"

@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # Closed loop on real SocketCAN: both DECU images (board x86_box, static)
 # and the rig on vcan0/vcan1 (engine buses) and vcan2 (aircraft bus),
-# data/scenarios/fig6.cfg in lockstep for FRAMES frames (default 8400 = 60 s:
-# engine 1 starts, idles, slams to max reheat; engine 2 starts and slams to
-# max dry), with can-utils `candump -L` capturing all three buses.  Runs
+# data/scenarios/fig6.cfg in lockstep for FRAMES frames (default 16800 = the whole 120 s:
+# engine 1 starts, idles, slams to max reheat, shuts down and runs down;
+# engine 2 starts and slams between idle and max dry: the same scenario and
+# the same physical checks as test_rig_uxbus), with can-utils `candump -L` capturing all three buses.  Runs
 # natively where the kernel has vcan, else inside the VM (tests/vm/run-in-vm.sh).
 # Checks: the physical behaviour (check_closed_loop.py), candump's log and the
 # rig's log (SYNC/ACK pairs in order, timestamps never backwards) hold the
@@ -12,7 +13,7 @@ set -u
 ROOT=${PSSM_ROOT:-$(cd "$(dirname "$0")/../.." && pwd)}
 BUILD=${PSSM_BUILD:-$ROOT/build}
 export PSSM_ROOT=$ROOT PSSM_BUILD=$BUILD
-FRAMES=${FRAMES:-8400}
+FRAMES=${FRAMES:-16800}
 export FRAMES
 if [ "${PSSM_SKIP_VM:-0}" = 1 ] && ! "$ROOT/tests/vm/have-native-vcan.sh" >/dev/null 2>&1; then
     echo "skipped: PSSM_SKIP_VM=1 and no native vcan"
