@@ -8,8 +8,13 @@ Engine 1 (the paper's Fig. 6): windmill until 10 s; light-off after the
 start at 10 s; idle reached before the slam at 50 s; reheat lit after the
 slam, before the shut-down at 60 s; thrust at max reheat; flame-out at the
 shut-down; run-down (N2 falls below half of idle by 120 s).
-Engine 2: light-off after its start at 20 s; idle before 55 s; the slams to
-max dry reach high N2; back at idle at the end.
+Engine 2: light-off after its start at 20 s; idle before 55 s; each slam
+idle -> max dry (55 s, 85 s) reaches 95 % of its thrust (the mean of the
+last 2 s before the slam down) in 3 to 5 s; the slams down (70 s, 100 s)
+without flame-out; back at idle at the end.
+Both, through every slam: N1, N2, TBT below the limits of the schedule file
+(--sched, schedules.limits) and the HPC surge margin above the acceleration
+line's floor (11 %, docs/schedules.md), as test_rig_start_slam.
 Both: every frame answered, nothing rejected on any bus.
 Checks are skipped for events after the end of a shortened run."""
 import argparse
@@ -20,7 +25,19 @@ import sys
 ap = argparse.ArgumentParser()
 ap.add_argument("out")
 ap.add_argument("--frames", type=int, default=16800)
+ap.add_argument("--sched", default="data/engines/ej200_class_sched.cfg")
 a = ap.parse_args()
+sched = open(a.sched).read()
+
+
+def limit(name):
+    """first NAME = number after the opening of limits = { (libconfig)"""
+    m = re.search(r"\blimits\s*=\s*\{", sched)
+    return float(re.compile(r"\b%s\s*=\s*([-0-9.eE+]+)" % name).search(sched, m.end()).group(1))
+
+
+LIMITS = (("n1_pct", limit("n1_max_pct")), ("n2_pct", limit("n2_max_pct")), ("tbt_k", limit("tbt_max_k")))
+SM_FLOOR = 11.0
 t_end = a.frames / 140.0
 txt = open(a.out + "/rig.txt").read()
 bad = []
@@ -42,6 +59,32 @@ def fig(e, name):
     keys = ["lightoff", "idle_ref", "idle", "tbt_start", "rh_lit", "n2_max", "tbt_max", "fn_max",
             "flameout", "n2_end", "n1_end", "fn_end"]
     return float(m.group(keys.index(name) + 1))
+
+
+def seg(tr, t0, t1):
+    return [x for x in tr if t0 <= float(x["t_s"]) < t1]
+
+
+def slam_limits(e, tr, t0, t1, what):
+    up = seg(tr, t0, t1)
+    for k, lim in LIMITS:
+        v = max(float(x[k]) for x in up)
+        check(v < lim, "E%d %s: %s max %.1f below its limit %.0f" % (e, what, k, v, lim))
+    sm = min(float(x["hpc_sm_pct"]) for x in up)
+    check(sm >= SM_FLOOR, "E%d %s: HPC surge margin min %.1f %% (floor %.0f %%)" % (e, what, sm, SM_FLOOR))
+
+
+def slam_dry(e, tr, t0, t1, t2):
+    """slam idle -> max dry at t0, slam down at t1, next event at t2"""
+    ref = seg(tr, t1 - 2.0, t1)
+    fref = sum(float(x["fn_kn"]) for x in ref) / len(ref)
+    t95 = next((float(x["t_s"]) - t0 for x in seg(tr, t0, t1) if float(x["fn_kn"]) >= 0.95 * fref), -1.0)
+    check(3.0 <= t95 <= 5.0, "E%d slam idle -> max dry at %.0f s: 95 %% of %.1f kN in %.2f s (3 to 5 s)"
+          % (e, t0, fref, t95))
+    slam_limits(e, tr, t0, t1, "slam up at %.0f s" % t0)
+    dn = seg(tr, t1, t2)
+    check(min(float(x["flame"]) for x in dn) == 1.0, "E%d slam max dry -> idle at %.0f s: no flame-out" % (e, t1))
+    slam_limits(e, tr, t1, t2, "slam down at %.0f s" % t1)
 
 
 def trace(e):
@@ -79,6 +122,7 @@ if t_end > 60.0:
     fn59 = float(t1[int(59.9 * 140)]["fn_kn"])
     check(fn59 > 70.0, "E1 thrust at max reheat before the shut-down (%.1f kN at 59.9 s)" % fn59)
     check(float(t1[int(59.9 * 140)]["rh_lit"]) == 1.0, "E1 reheat still lit at 59.9 s")
+    slam_limits(1, t1, 50.0, 60.0, "slam idle -> max reheat")
     fo = fig(1, "flameout")
     check(60.0 < fo < 63.0, "E1 flame out after the shut-down at 60 s (%.2f s)" % fo)
 if t_end >= 119.0:
@@ -96,6 +140,10 @@ if t_end > 55.0:
 if t_end > 70.0:
     n2_70 = n2_at(t2, 69.9)
     check(n2_70 > 90.0, "E2 slam to max dry: N2 %.1f %% at 69.9 s" % n2_70)
+if t_end >= 85.0:
+    slam_dry(2, t2, 55.0, 70.0, 85.0)
+if t_end >= 115.0:
+    slam_dry(2, t2, 85.0, 100.0, 115.0)
 if t_end >= 119.0:
     check(abs(fig(2, "n2_end") - fig(2, "idle_ref")) < 3.0, "E2 back at idle at the end (N2 %.1f %%)" % fig(2, "n2_end"))
 if bad:

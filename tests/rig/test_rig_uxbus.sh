@@ -36,6 +36,6 @@ if grep -q "DECU_CTL frames 0$" "$OUT/rig.txt"; then
     exit 77
 fi
 
-/usr/bin/python3 "$ROOT/tests/rig/check_closed_loop.py" "$OUT" --frames "$FRAMES"
+/usr/bin/python3 "$ROOT/tests/rig/check_closed_loop.py" "$OUT" --frames "$FRAMES" --sched "$ROOT/data/engines/ej200_class_sched.cfg"
 /usr/bin/python3 "$ROOT/tests/rig/check_canlog.py" --frames "$FRAMES" --iface e1 --iface e2 --monotonic "$OUT/can.log"
 echo "PASS closed loop over uxbus: $FRAMES frames x 2 engines"

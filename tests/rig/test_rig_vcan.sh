@@ -37,7 +37,7 @@ if grep -q "DECU_CTL frames 0$" "$OUT/rig.txt"; then
     exit 77
 fi
 set -e
-/usr/bin/python3 "$ROOT/tests/rig/check_closed_loop.py" "$OUT" --frames "$FRAMES"
+/usr/bin/python3 "$ROOT/tests/rig/check_closed_loop.py" "$OUT" --frames "$FRAMES" --sched "$ROOT/data/engines/ej200_class_sched.cfg"
 /usr/bin/python3 "$ROOT/tests/rig/check_canlog.py" --frames "$FRAMES" --iface vcan0 --iface vcan1 \
     --min-lines $((FRAMES * 10)) "$OUT/candump.log"
 /usr/bin/python3 "$ROOT/tests/rig/check_canlog.py" --frames "$FRAMES" --iface vcan0 --iface vcan1 --monotonic "$OUT/rig.log"
