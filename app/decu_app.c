@@ -49,7 +49,7 @@ static void mon_comms(decu_app_t *app, uint32_t k)
         app->cmd.pla_deg = decu_minf(app->cmd.pla_deg, app->par.ctl.pla_max_dry_deg);
         app->cmd.reheat_enable = false;
     }
-    if (app->eio.open && ((app->clock % 70u) == 0u)) {
+    if (app->eio.open && ((app->clock % app->comms.cfg.bus_off_check_frames) == 0u)) {
         hal_can_counters_t c;
         hal_can_state_t st = HAL_CAN_STATE_STOPPED;
         (void)memset(&c, 0, sizeof c);
@@ -103,6 +103,12 @@ static void task_mon_sens(void *ctx, uint64_t k)
     decu_fault_tick(&app->fault, (uint32_t)(((uint64_t)app->clock * 1000u) / 140u));
     const decu_acft_inputs_t *a = &app->acft.in;
     const decu_mon_air_t air = {a->air_data_valid, a->tt_k, a->alt_m, a->mach};
+    /* the analytic P3 check needs the engine running and no engine event
+     * (the states of the frame before) */
+    const decu_mon_evt_t *ev = &app->evt;
+    app->sens.an.engine_running = (app->lg.eng == DECU_ENG_RUNNING) && !app->eio.plant_steady;
+    app->sens.an.engine_event = (ev->surge != DECU_SURGE_NONE) || ev->warn_surge ||
+                                ev->warn_flameout || ev->fuel_cut || (ev->wf_factor < 1.0f);
     decu_mon_sens_step(&app->sens, &app->mon_par, &app->eio.in, &air, &app->fault, (uint32_t)k,
                        &app->ff);
 }
@@ -388,7 +394,7 @@ void decu_app_power_on(decu_app_t *app)
     decu_mon_sens_init(&app->sens, &app->mon_par);
     decu_mon_evt_init(&app->evt);
     decu_mon_act_init(&app->act);
-    decu_mon_comms_init(&app->comms);
+    decu_mon_comms_init(&app->comms, &app->mon_comms_cfg);
     decu_mon_prot_init(&app->prot);
     decu_logic_init(&app->lg);
     decu_ctl_init(&app->ctl, &app->par.ctl);
@@ -410,7 +416,8 @@ decu_app_status_t decu_app_init(decu_app_t *app, const decu_config_t *cfg)
         decu_log(DECU_LOG_ERROR, "configuration: engine bus name and engine id 1|2 are required");
         return DECU_APP_E_CONFIG;
     }
-    if (!decu_params_load(&app->par)) {
+    if (!decu_params_load(&app->par) || !decu_mon_cfg_load(&app->mon_cfg) ||
+        !decu_mon_comms_cfg_load(&app->mon_comms_cfg)) {
         decu_log(DECU_LOG_ERROR, "schedule tables of engine '%s' unusable",
                  decu_params_engine_name());
         return DECU_APP_E_PARAMS;
@@ -444,6 +451,7 @@ decu_app_status_t decu_app_init(decu_app_t *app, const decu_config_t *cfg)
     app->mon_par.spd_tol_pct = app->par.ip.spd_tol_pct;
     app->mon_par.tbt_tol_k = app->par.ip.tbt_tol_k;
     app->mon_par.noz_pr = app->par.ctl.noz_pr;
+    app->mon_par.cfg = &app->mon_cfg;
     app->evt_par.n1_max_pct = app->par.ctl.n1_max_pct;
     app->evt_par.n2_max_pct = app->par.ctl.n2_max_pct;
     app->evt_par.tbt_max_k = app->par.ctl.tbt_max_k;
@@ -804,6 +812,16 @@ void decu_app_report(const decu_app_t *app)
              app->evt.buzzes, app->evt.extinctions, app->comms.eng_losses, app->comms.e2e_faults,
              app->comms.acft_losses, app->comms.bus_offs, app->fault.total,
              decu_fault_count(&app->fault), app->fault.overwritten, app->fault.clears);
+    const decu_mon_an_stats_t *an = &app->sens.an.st;
+    if (an->t1_k[1] >= an->t1_k[0]) {
+        decu_log(DECU_LOG_INFO,
+                 "  analytic checks (min..max while armed): T1 - lagged FCS Tt %.2f..%.2f K; "
+                 "P1 / air-data P1 - 1 %.2f..%.2f %%; P3 / P1 x P3/P1(N2c) - 1 %.2f..%.2f %%",
+                 (double)an->t1_k[0], (double)an->t1_k[1], 100.0 * (double)an->p1[0],
+                 100.0 * (double)an->p1[1],
+                 (an->p3[1] >= an->p3[0]) ? 100.0 * (double)an->p3[0] : 0.0,
+                 (an->p3[1] >= an->p3[0]) ? 100.0 * (double)an->p3[1] : 0.0);
+    }
     report_timing("frame", &ex->frame_time);
     for (uint32_t i = 0u; i < ex->n_tasks; i++) {
         report_timing(ex->tasks[i].name, &ex->task_time[i]);

@@ -80,6 +80,8 @@ typedef struct {
     decu_cmd_t cmd;
     decu_app_counters_t cnt;
     /* monitoring (docs/monitoring.md) */
+    decu_mon_cfg_t mon_cfg;             /* monitor thresholds (generated) */
+    decu_mon_comms_cfg_t mon_comms_cfg; /* comms thresholds (generated) */
     decu_mon_sens_params_t mon_par;
     decu_mon_sens_t sens;     /* sensor validation: eio.in -> sens.out -> inproc */
     decu_fault_t fault;       /* fault memory: NOT reset by decu_app_power_on */

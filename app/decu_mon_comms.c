@@ -5,15 +5,15 @@
 
 #include "decu_log.h"
 
-#define ENG_LOST_AGE   3u /* frames: ENG_SPEEDS is sent every frame */
-#define ACFT_LOST_AGE  4u /* frames: the command every 2 frames, 3 late */
-#define ACFT_SAFE_N    140u
-#define E2E_LIMIT      5u
-#define E2E_LEAK_EVERY 14u
-
-void decu_mon_comms_init(decu_mon_comms_t *c)
+/* The thresholds are the schedule file's (group monitor.comms, generated):
+ * engine bus lost when ENG_SPEEDS (every frame) is older than
+ * eng_lost_frames; aircraft bus lost when the command (every 2 frames) is
+ * older than acft_lost_frames; the safe state after acft_safe_frames; E2E:
+ * e2e_limit rejects on one message, leaking one per e2e_leak_frames. */
+void decu_mon_comms_init(decu_mon_comms_t *c, const decu_mon_comms_cfg_t *cfg)
 {
     (void)memset(c, 0, sizeof *c);
+    c->cfg = *cfg;
 }
 
 static bool aged(const pssm_can_rx_status_t *st, uint32_t now, uint32_t age)
@@ -24,7 +24,7 @@ static bool aged(const pssm_can_rx_status_t *st, uint32_t now, uint32_t age)
 static void engine_bus(decu_mon_comms_t *c, const pssm_can_rx_status_t *sp, uint32_t now,
                        decu_fault_t *f, uint32_t frame, const decu_fault_freeze_t *ff)
 {
-    const bool lost = aged(sp, now, ENG_LOST_AGE);
+    const bool lost = aged(sp, now, c->cfg.eng_lost_frames);
     if (lost && !c->eng_lost) {
         c->eng_losses++;
         c->eng_lost_frames = 0u;
@@ -59,7 +59,7 @@ static void engine_bus(decu_mon_comms_t *c, const pssm_can_rx_status_t *sp, uint
 static void acft_bus(decu_mon_comms_t *c, const pssm_can_rx_status_t *cmd, uint32_t now,
                      decu_fault_t *f, uint32_t frame, const decu_fault_freeze_t *ff)
 {
-    const bool lost = aged(cmd, now, ACFT_LOST_AGE);
+    const bool lost = aged(cmd, now, c->cfg.acft_lost_frames);
     if (lost && !c->acft_lost) {
         c->acft_losses++;
         c->acft_lost_frames = 0u;
@@ -71,7 +71,7 @@ static void acft_bus(decu_mon_comms_t *c, const pssm_can_rx_status_t *cmd, uint3
     }
     if (lost) {
         c->acft_lost_frames++;
-        if ((c->acft_lost_frames == ACFT_SAFE_N) && !c->acft_safe) {
+        if ((c->acft_lost_frames == c->cfg.acft_safe_frames) && !c->acft_safe) {
             c->acft_safe = true;
             decu_log(DECU_LOG_WARN,
                      "monitor: aircraft bus lost 1 s, frame %u: safe state (max dry, no reheat)",
@@ -104,10 +104,10 @@ static void e2e(decu_mon_comms_t *c, const pssm_can_rx_status_t *const eng[], ui
         c->e2e_seen[r] = st->e2e_fail;
         c->e2e_faults += d;
         c->e2e_leak[r] += (d > 100u) ? 100u : d;
-        if (((c->frames % E2E_LEAK_EVERY) == 0u) && (c->e2e_leak[r] > 0u)) {
+        if (((c->frames % c->cfg.e2e_leak_frames) == 0u) && (c->e2e_leak[r] > 0u)) {
             c->e2e_leak[r]--;
         }
-        if (c->e2e_leak[r] >= E2E_LIMIT) {
+        if (c->e2e_leak[r] >= c->cfg.e2e_limit) {
             if (!decu_fault_is_active(f, DECU_FAULT_COMMS_E2E)) {
                 decu_log(DECU_LOG_WARN, "monitor: E2E faults on engine-bus row %u (%u), frame %u",
                          r, c->e2e_leak[r], frame);

@@ -30,7 +30,20 @@
 
 #define DECU_MON_E2E_ROWS 32u
 
+/* Thresholds (generated, group `monitor.comms` of the schedule file:
+ * decu_mon_comms_cfg_load). */
 typedef struct {
+    uint32_t eng_lost_frames;
+    uint32_t acft_lost_frames;
+    uint32_t acft_safe_frames;
+    uint32_t e2e_limit;
+    uint32_t e2e_leak_frames;
+    uint32_t bus_off_check_frames;
+    uint32_t acft_bus_off_recovery_frames;
+} decu_mon_comms_cfg_t;
+
+typedef struct {
+    decu_mon_comms_cfg_t cfg;
     /* engine bus */
     bool eng_lost;             /* frame-clock detection */
     bool sync_lost;            /* lockstep: SYNC timeout path */
@@ -55,7 +68,9 @@ typedef struct {
     uint32_t frames;
 } decu_mon_comms_t;
 
-void decu_mon_comms_init(decu_mon_comms_t *c);
+void decu_mon_comms_init(decu_mon_comms_t *c, const decu_mon_comms_cfg_t *cfg);
+/* Fill C from the generated tables; false: unusable values. */
+bool decu_mon_comms_cfg_load(decu_mon_comms_cfg_t *c);
 /* One frame: ENG the engine-bus receive status of rows 0..N_ROWS-1 (NULL
  * for TX rows), SPEEDS_ROW the ENG_SPEEDS row, CMD the aircraft command's
  * status (NULL: no aircraft bus), NOW the port frame clock. */

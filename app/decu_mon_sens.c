@@ -6,12 +6,6 @@
 #include <math.h>
 #include <string.h>
 
-#define MON_LATCH       32u  /* up/down counter: latched at this */
-#define MON_INC_RANGE   16u  /* range / zero-speed failure */
-#define MON_INC_RATE    4u   /* rate failure */
-#define MON_INC_NOISE   3u   /* noise failure (alternating second difference) */
-#define MON_FROZEN_N    140u /* frames of an identical reading: frozen (1 s) */
-#define MON_XC_CONFIRM  35u  /* frames a pair is apart before isolation (0.25 s) */
 /* Engine slopes of the analytic estimates (engineering estimates from the
  * closed-loop traces, EJ200 class, 3000 m Mach 0.6 and 10000 ft Mach 1.0:
  * PLA 75 -> 60 moves N1c by 1.9 % per % of N2c; TBT 34 K per % of N2c;
@@ -25,12 +19,13 @@
 #define MON_LVDT_FAILED (-1.0f) /* out of stroke: inproc rejects it */
 #define MON_TBT_LOST_K  0.0f    /* below the pyrometer span: inproc loses the lane */
 
-/* Per-signal checks.  Ranges: the sensor span (docs/sensors.md) with a
- * small margin, the open/short readings outside; rate: the fastest physical
- * change plus the sensor lag; noise: about 6 healthy sigma of the second
- * difference (0: no noise check); frozen: healthy noise always moves the
- * reading (checked only well inside the span).  The rate limit allows the
- * noise too: |dx| <= rate dt + noise. */
+/* Per-signal checks (the thresholds: decu_mon_cfg_t, generated from the
+ * schedule file's group `monitor`).  Ranges: the sensor span
+ * (docs/sensors.md) with a small margin, the open/short readings outside;
+ * rate: the fastest physical change plus the sensor lag; noise: about 6
+ * healthy sigma of the second difference (0: no noise check); frozen:
+ * healthy noise always moves the reading (checked only well inside the
+ * span).  The rate limit allows the noise too: |dx| <= rate dt + noise. */
 typedef struct {
     float lo;
     float hi;
@@ -38,6 +33,7 @@ typedef struct {
     float noise2;     /* 0: no noise check */
     bool frozen;
     uint8_t rate_div; /* 1: 140 Hz message, 2: 70 Hz */
+    const decu_mon_cfg_t *c;
 } sig_cfg_t;
 
 const char *decu_mon_fail_name(uint8_t why)
@@ -61,8 +57,21 @@ const char *decu_mon_sig_name(decu_mon_sig_t sig)
 
 void decu_mon_sens_init(decu_mon_sens_t *s, const decu_mon_sens_params_t *p)
 {
+    /* the disagreement statistics cover the process (a quick start or a
+     * DECU reset re-initialises the checks, not the statistics) */
+    decu_mon_an_stats_t st = s->an.st;
     (void)memset(s, 0, sizeof *s);
     (void)p;
+    if (!st.valid) {
+        st.t1_k[0] = 1.0e9f;
+        st.t1_k[1] = -1.0e9f;
+        st.p1[0] = 1.0e9f;
+        st.p1[1] = -1.0e9f;
+        st.p3[0] = 1.0e9f;
+        st.p3[1] = -1.0e9f;
+        st.valid = true;
+    }
+    s->an.st = st;
 }
 
 static void chan_fail(decu_mon_chan_t *c, decu_mon_fail_t why, uint32_t inc)
@@ -106,7 +115,7 @@ static bool noise_check(decu_mon_chan_t *c, const sig_cfg_t *cfg, float x)
              * counts; 70 Hz signals: the other sign than the last */
             const bool pos = d2 > 0.0f;
             if ((cfg->rate_div == 1u) || (pos != c->d2_pos)) {
-                chan_fail(c, DECU_MON_NOISE, MON_INC_NOISE);
+                chan_fail(c, DECU_MON_NOISE, cfg->c->inc_noise);
                 bad = true;
             }
             c->d2_pos = pos;
@@ -128,27 +137,27 @@ static void chan_check(decu_mon_chan_t *c, const sig_cfg_t *cfg, float x, bool f
     }
     const bool new_sample = (cfg->rate_div == 1u) || (c->n == 0u) || (x != c->last);
     if (!new_sample && ((x < cfg->lo) || (x > cfg->hi))) {
-        chan_fail(c, DECU_MON_RANGE, MON_INC_RANGE); /* every frame out of range counts */
+        chan_fail(c, DECU_MON_RANGE, cfg->c->inc_range); /* every frame out of range counts */
         return;
     }
     if (!new_sample) {
         c->same_frames++;
         const float margin = 0.02f * (cfg->hi - cfg->lo);
-        if (cfg->frozen && (c->same_frames >= MON_FROZEN_N) && (x > (cfg->lo + margin)) &&
-            (x < (cfg->hi - margin))) {
-            chan_fail(c, DECU_MON_FROZEN, MON_LATCH);
+        if (cfg->frozen && (c->same_frames >= cfg->c->frozen_frames) &&
+            (x > (cfg->lo + margin)) && (x < (cfg->hi - margin))) {
+            chan_fail(c, DECU_MON_FROZEN, cfg->c->latch);
         }
         return;
     }
     bool bad = false;
     if ((x < cfg->lo) || (x > cfg->hi)) {
-        chan_fail(c, DECU_MON_RANGE, MON_INC_RANGE);
+        chan_fail(c, DECU_MON_RANGE, cfg->c->inc_range);
         bad = true;
     } else if (c->n >= 1u) {
         const float dt = ((float)c->same_frames + 1.0f) / MON_FRAME_HZ;
         if ((cfg->rate_per_s > 0.0f) &&
             (absf(x - c->last) > ((cfg->rate_per_s * dt) + cfg->noise2))) {
-            chan_fail(c, DECU_MON_RATE, MON_INC_RATE);
+            chan_fail(c, DECU_MON_RATE, cfg->c->inc_rate);
             bad = true;
         } else {
             bad = noise_check(c, cfg, x);
@@ -175,11 +184,11 @@ static uint16_t sens_code(decu_mon_sig_t sig, uint8_t why)
     return (uint16_t)(DECU_FAULT_CLASS_SENSOR + ((uint32_t)sig * 8u) + (uint32_t)why);
 }
 
-static void latch_if(decu_mon_sens_t *s, decu_mon_sig_t sig, decu_fault_t *f, uint32_t frame,
-                     const decu_fault_freeze_t *ff)
+static void latch_if(decu_mon_sens_t *s, const decu_mon_cfg_t *cfg, decu_mon_sig_t sig,
+                     decu_fault_t *f, uint32_t frame, const decu_fault_freeze_t *ff)
 {
     decu_mon_chan_t *c = &s->ch[sig];
-    if (!c->latched && (c->counter >= MON_LATCH)) {
+    if (!c->latched && (c->counter >= cfg->latch)) {
         c->latched = true;
         c->latch_frame = s->frames;
         s->n_latched++;
@@ -189,12 +198,13 @@ static void latch_if(decu_mon_sens_t *s, decu_mon_sig_t sig, decu_fault_t *f, ui
     }
 }
 
-static void force_latch(decu_mon_sens_t *s, decu_mon_sig_t sig, decu_mon_fail_t why)
+static void force_latch(decu_mon_sens_t *s, const decu_mon_cfg_t *cfg, decu_mon_sig_t sig,
+                        decu_mon_fail_t why)
 {
     decu_mon_chan_t *c = &s->ch[sig];
     if (!c->latched) {
         c->fail = (uint8_t)why;
-        c->counter = MON_LATCH;
+        c->counter = cfg->latch;
     }
 }
 
@@ -211,8 +221,8 @@ typedef struct {
     float ref; /* 100 % (speeds) */
 } pair_t;
 
-static void pair_check(decu_mon_sens_t *s, uint32_t idx, const pair_t *pr, const float v[2],
-                       const bool fresh[2])
+static void pair_check(decu_mon_sens_t *s, const decu_mon_cfg_t *cfg, uint32_t idx,
+                       const pair_t *pr, const float v[2], const bool fresh[2])
 {
     decu_mon_chan_t *ca = &s->ch[pr->a];
     decu_mon_chan_t *cb = &s->ch[pr->b];
@@ -233,17 +243,17 @@ static void pair_check(decu_mon_sens_t *s, uint32_t idx, const pair_t *pr, const
         const float lo = 0.01f * pr->ref;
         const float hi = 0.20f * pr->ref;
         if ((v[0] < lo) && (v[1] > hi)) {
-            chan_fail(ca, DECU_MON_ZERO, MON_INC_RANGE);
+            chan_fail(ca, DECU_MON_ZERO, cfg->inc_range);
         }
         if ((v[1] < lo) && (v[0] > hi)) {
-            chan_fail(cb, DECU_MON_ZERO, MON_INC_RANGE);
+            chan_fail(cb, DECU_MON_ZERO, cfg->inc_range);
         }
     }
     if (absf(v[0] - v[1]) <= pr->tol) {
         s->xc_frames[idx] = 0u;
         return;
     }
-    if (s->xc_frames[idx] < MON_XC_CONFIRM) {
+    if (s->xc_frames[idx] < cfg->xc_confirm_frames) {
         s->xc_frames[idx]++;
         return;
     }
@@ -252,9 +262,9 @@ static void pair_check(decu_mon_sens_t *s, uint32_t idx, const pair_t *pr, const
         return;
     }
     if (absf(v[0] - pr->est) > absf(v[1] - pr->est)) {
-        force_latch(s, pr->a, DECU_MON_XCHECK);
+        force_latch(s, cfg, pr->a, DECU_MON_XCHECK);
     } else {
-        force_latch(s, pr->b, DECU_MON_XCHECK);
+        force_latch(s, cfg, pr->b, DECU_MON_XCHECK);
     }
 }
 
@@ -303,28 +313,22 @@ static void record_once(bool now, bool *flag, uint16_t code, decu_fault_t *f, ui
 /* ------------------------------------------------------------------------ */
 /* The step                                                                  */
 
-static void check_all(decu_mon_sens_t *s, const decu_eio_in_t *in)
+static void check_all(decu_mon_sens_t *s, const decu_mon_cfg_t *c, const decu_eio_in_t *in)
 {
-    /* the limits of every signal (see sig_cfg_t) */
-    static const sig_cfg_t k_cfg[DECU_SIG_N] = {
-        /* N1A  */ {-1.0f, 15300.0f, 12000.0f, 30.0f, false, 1u},
-        /* N1B  */ {-1.0f, 15300.0f, 12000.0f, 30.0f, false, 1u},
-        /* N2A  */ {-1.0f, 22400.0f, 10000.0f, 80.0f, false, 1u},
-        /* N2B  */ {-1.0f, 22400.0f, 10000.0f, 80.0f, false, 1u},
-        /* T1   */ {195.0f, 405.0f, 5.0f, 0.6f, true, 2u},
-        /* P1   */ {9000.0f, 251000.0f, 20000.0f, 300.0f, true, 2u},
-        /* P3   */ {-20000.0f, 4050000.0f, 15.0e6f, 15000.0f, true, 2u},
-        /* PJP  */ {-10000.0f, 605000.0f, 10.0e6f, 6000.0f, true, 2u},
-        /* TBTA */ {595.0f, 1605.0f, 3000.0f, 30.0f, true, 2u},
-        /* TBTB */ {595.0f, 1605.0f, 3000.0f, 30.0f, true, 2u},
-        /* PFUEL*/ {-50000.0f, 12.1e6f, 100.0e6f, 150000.0f, true, 2u},
-        /* FLAME*/ {-0.02f, 1.02f, 0.0f, 0.0f, false, 2u},
-        /* MMV  */ {-0.03f, 1.03f, 20.0f, 0.0f, false, 1u},
-        /* VIGV */ {-0.03f, 1.03f, 20.0f, 0.0f, false, 1u},
-        /* NOZ  */ {-0.03f, 1.03f, 20.0f, 0.0f, false, 1u},
-        /* RH0  */ {-0.03f, 1.03f, 20.0f, 0.0f, false, 1u},
-        /* RH1  */ {-0.03f, 1.03f, 20.0f, 0.0f, false, 1u},
-    };
+    /* the message rate of every signal: 1 = 140 Hz (every frame a sample),
+     * 2 = 70 Hz (a sample when the reading changed) */
+    static const uint8_t k_div[DECU_SIG_N] = {1u, 1u, 1u, 1u, 2u, 2u, 2u, 2u, 2u,
+                                              2u, 2u, 2u, 1u, 1u, 1u, 1u, 1u};
+    sig_cfg_t k_cfg[DECU_SIG_N];
+    for (uint32_t i = 0u; i < (uint32_t)DECU_SIG_N; i++) {
+        k_cfg[i].lo = c->lo[i];
+        k_cfg[i].hi = c->hi[i];
+        k_cfg[i].rate_per_s = c->rate_per_s[i];
+        k_cfg[i].noise2 = c->noise2[i];
+        k_cfg[i].frozen = c->frozen[i];
+        k_cfg[i].rate_div = k_div[i];
+        k_cfg[i].c = c;
+    }
     decu_mon_chan_t *ch = s->ch;
     for (uint32_t i = 0u; i < (uint32_t)DECU_SIG_N; i++) {
         ch[i].counter_prev = ch[i].counter;
@@ -424,9 +428,127 @@ static void pairs(decu_mon_sens_t *s, const decu_mon_sens_params_t *p, const dec
                         true,         n2r};
     const bool tf[2] = {in->temps_fresh, in->temps_fresh};
     const pair_t pt = {DECU_SIG_TBTA, DECU_SIG_TBTB, p->tbt_tol_k, e->et, e->tbt, false, 0.0f};
-    pair_check(s, 0u, &pn1, in->n1_rpm, in->spd_fresh);
-    pair_check(s, 1u, &pn2, in->n2_rpm, in->spd_fresh);
-    pair_check(s, 2u, &pt, in->tbt_k, tf);
+    pair_check(s, p->cfg, 0u, &pn1, in->n1_rpm, in->spd_fresh);
+    pair_check(s, p->cfg, 1u, &pn2, in->n2_rpm, in->spd_fresh);
+    pair_check(s, p->cfg, 2u, &pt, in->tbt_k, tf);
+}
+
+/* P1 from air data: ISA pressure at the FCS (pressure) altitude x the ram
+ * ratio of the FCS Mach x the intake recovery (the engine file's subsonic
+ * table, MIL-E-5007D above Mach 1) x (1 - the inlet duct loss). */
+static float p1_estimate(const decu_mon_cfg_t *c, const decu_mon_air_t *air)
+{
+    const float m = decu_maxf(air->mach, 0.0f);
+    const float ram = powf(1.0f + (0.2f * m * m), 3.5f);
+    float rec = decu_tab_lookup(&c->intake_rec, m);
+    if (m > 1.0f) {
+        rec *= 1.0f - (0.075f * powf(m - 1.0f, 1.35f));
+    }
+    return p_isa_pa(air->alt_m) * ram * rec * (1.0f - c->duct_loss_frac);
+}
+
+static void track(float mm[2], float e)
+{
+    mm[0] = decu_minf(mm[0], e);
+    mm[1] = decu_maxf(mm[1], e);
+}
+
+/* One single-lane check: frames beyond the tolerance counted (reset inside
+ * it); CONFIRM in a row latch the lane (XCHECK: it disagrees with its
+ * analytic redundancy). */
+static void confirm(decu_mon_sens_t *s, const decu_mon_cfg_t *c, decu_mon_sig_t sig, bool beyond,
+                    uint32_t *n, uint32_t confirm_frames)
+{
+    *n = beyond ? (*n + 1u) : 0u;
+    if (*n >= confirm_frames) {
+        force_latch(s, c, sig, DECU_MON_XCHECK);
+    }
+}
+
+/* The mean of a speed pair's good lanes (fresh, not latched); false: none. */
+static bool good_speed(const decu_mon_sens_t *s, decu_mon_sig_t a, decu_mon_sig_t b,
+                       const float v[2], const bool fresh[2], float *out)
+{
+    const bool ga = fresh[0] && !s->ch[a].latched;
+    const bool gb = fresh[1] && !s->ch[b].latched;
+    if (ga && gb) {
+        *out = 0.5f * (v[0] + v[1]);
+    } else if (ga || gb) {
+        *out = ga ? v[0] : v[1];
+    } else {
+        return false;
+    }
+    return true;
+}
+
+/* Analytic redundancy of the single lanes (T1, P1, P3), with valid FCS air
+ * data only: T1 against the FCS total temperature through the probe's lag;
+ * P1 against p1_estimate; P3 against P1_est x P3/P1(N2c) (N2c on the FCS
+ * total temperature), armed from p3_min_n2c_pct with the engine running
+ * and no engine event for p3_hold.  A disagreement beyond the tolerance for
+ * the confirmation time latches the lane (XCHECK); the existing reversions
+ * take over.  Checked only while the lane has no other failure pending. */
+static void analytic(decu_mon_sens_t *s, const decu_mon_sens_params_t *p, const decu_eio_in_t *in,
+                     const decu_mon_air_t *air)
+{
+    const decu_mon_cfg_t *c = p->cfg;
+    decu_mon_analytic_t *a = &s->an;
+    if (a->engine_event || !a->engine_running) {
+        a->hold = c->p3_hold_frames;
+    } else if (a->hold > 0u) {
+        a->hold--;
+    } else {
+        /* armed */
+    }
+    a->p3_armed = false;
+    if (!air->valid || (air->tt_k < 150.0f)) {
+        a->t1_init = false;
+        a->n_t1 = 0u;
+        a->n_p1 = 0u;
+        a->n_p3 = 0u;
+        return;
+    }
+    if (!a->t1_init) {
+        a->t1_lag_k = air->tt_k;
+        a->t1_init = true;
+    } else if (c->t1_lag_s > 0.0f) {
+        a->t1_lag_k += (1.0f - expf(-1.0f / (MON_FRAME_HZ * c->t1_lag_s))) * (air->tt_k - a->t1_lag_k);
+    } else {
+        a->t1_lag_k = air->tt_k;
+    }
+    const decu_mon_chan_t *ch = s->ch;
+    if (in->temps_fresh && !ch[DECU_SIG_T1].latched && (ch[DECU_SIG_T1].counter == 0u)) {
+        a->t1_err_k = in->t1_k - a->t1_lag_k;
+        track(a->st.t1_k, a->t1_err_k);
+        confirm(s, c, DECU_SIG_T1, absf(a->t1_err_k) > c->t1_tol_k, &a->n_t1, c->t1_confirm_frames);
+    } else {
+        a->n_t1 = 0u;
+    }
+    a->p1_est_pa = p1_estimate(c, air);
+    if (in->press_fresh && !ch[DECU_SIG_P1].latched && (ch[DECU_SIG_P1].counter == 0u) &&
+        (a->p1_est_pa > 1000.0f)) {
+        a->p1_err = (in->p1_pa / a->p1_est_pa) - 1.0f;
+        track(a->st.p1, a->p1_err);
+        confirm(s, c, DECU_SIG_P1, absf(a->p1_err) > c->p1_tol_frac, &a->n_p1,
+                c->p1_confirm_frames);
+    } else {
+        a->n_p1 = 0u;
+    }
+    float n2 = 0.0f;
+    const bool have_n2 = good_speed(s, DECU_SIG_N2A, DECU_SIG_N2B, in->n2_rpm, in->spd_fresh, &n2);
+    const float n2c = (100.0f * n2) / (p->n2_ref_rpm * sqrtf(air->tt_k / MON_T_STD_K));
+    a->p3_est_pa = a->p1_est_pa * decu_tab_lookup(&c->p3_p1, n2c);
+    a->p3_armed = have_n2 && (a->hold == 0u) && (n2c >= c->p3_min_n2c_pct) && in->press_fresh &&
+                  !ch[DECU_SIG_P3].latched && (ch[DECU_SIG_P3].counter == 0u) &&
+                  (a->p3_est_pa > 1000.0f);
+    if (a->p3_armed) {
+        a->p3_err = (in->p3_pa / a->p3_est_pa) - 1.0f;
+        track(a->st.p3, a->p3_err);
+        confirm(s, c, DECU_SIG_P3, absf(a->p3_err) > c->p3_tol_frac, &a->n_p3,
+                c->p3_confirm_frames);
+    } else {
+        a->n_p3 = 0u;
+    }
 }
 
 /* Speeds: accommodation (speed-probe reversion along the anchor's slope)
@@ -501,13 +623,11 @@ static void temps_press(decu_mon_sens_t *s, const decu_mon_sens_params_t *p,
     if (s->t1_air) {
         o->t1_k = (air->valid && (air->tt_k > 150.0f)) ? air->tt_k : ch[DECU_SIG_T1].good;
     }
-    /* P1: ISA at the FCS altitude, ram ratio of the FCS Mach */
+    /* P1: ISA at the FCS altitude x ram ratio x intake recovery */
     s->p1_air = ch[DECU_SIG_P1].latched;
     if (s->p1_air) {
         if (air->valid) {
-            const float m2 = air->mach * air->mach;
-            const float ram = powf(1.0f + (0.2f * m2), 3.5f);
-            o->p1_pa = p_isa_pa(air->alt_m) * ram;
+            o->p1_pa = p1_estimate(p->cfg, air);
         } else {
             o->p1_pa = ch[DECU_SIG_P1].good;
         }
@@ -515,7 +635,10 @@ static void temps_press(decu_mon_sens_t *s, const decu_mon_sens_params_t *p,
     /* P3 from the last valid P3/P1 along the engine's slope */
     s->p3_synth = ch[DECU_SIG_P3].latched;
     decu_mon_anchor_t *an = &s->anchor;
-    if (s->p3_synth) {
+    if (s->p3_synth && (ch[DECU_SIG_P3].fail == (uint8_t)DECU_MON_XCHECK)) {
+        /* a drift: the anchor moved with it, so the schedule's P3/P1 */
+        o->p3_pa = o->p1_pa * decu_tab_lookup(&p->cfg->p3_p1, s->n2c_pct);
+    } else if (s->p3_synth) {
         o->p3_pa = an->p3_ok ? (o->p1_pa * an->pr31 * expf(MON_K_P3_N2 * (s->n2c_pct - an->p3_n2c)))
                              : ch[DECU_SIG_P3].good;
     } else if (in->press_fresh && !s->p1_air && (in->p1_pa > 1000.0f) &&
@@ -581,7 +704,7 @@ void decu_mon_sens_step(decu_mon_sens_t *s, const decu_mon_sens_params_t *p,
 {
     s->frames++;
     s->out = *in;
-    check_all(s, in);
+    check_all(s, p->cfg, in);
     const float t1 = (in->temps_fresh && !s->ch[DECU_SIG_T1].latched && (in->t1_k > 150.0f))
                          ? in->t1_k
                          : ((s->out.t1_k > 150.0f) ? s->out.t1_k : MON_T_STD_K);
@@ -590,8 +713,9 @@ void decu_mon_sens_step(decu_mon_sens_t *s, const decu_mon_sens_params_t *p,
     e.rt = sqrtf(t1 / MON_T_STD_K);
     estimates(s, p, in, &e);
     pairs(s, p, in, &e);
+    analytic(s, p, in, air);
     for (uint32_t i = 0u; i < (uint32_t)DECU_SIG_N; i++) {
-        latch_if(s, (decu_mon_sig_t)i, f, frame, ff);
+        latch_if(s, p->cfg, (decu_mon_sig_t)i, f, frame, ff);
     }
     /* accommodation (a latch of this step takes effect at once) */
     speeds(s, p, in, &e);

@@ -93,12 +93,43 @@ typedef struct {
     float p3_n2c;
 } decu_mon_anchor_t;
 
+/* The monitor thresholds and confirmation times: generated const tables of
+ * the engine's schedule file, group `monitor` (decu_mon_cfg_load, the
+ * firmware parses nothing; docs/monitoring.md). */
+typedef struct {
+    float lo[DECU_SIG_N]; /* range */
+    float hi[DECU_SIG_N];
+    float rate_per_s[DECU_SIG_N]; /* 0: no rate check */
+    float noise2[DECU_SIG_N];     /* 0: no noise check */
+    bool frozen[DECU_SIG_N];      /* frozen-reading check */
+    uint32_t latch;               /* up/down counter: latched at this */
+    uint32_t inc_range;
+    uint32_t inc_rate;
+    uint32_t inc_noise;
+    uint32_t frozen_frames;
+    uint32_t xc_confirm_frames; /* dual-lane pair apart before isolation */
+    /* analytic redundancy of the single lanes */
+    float t1_tol_k;
+    float t1_lag_s; /* T1 probe lag applied to the FCS total temperature */
+    uint32_t t1_confirm_frames;
+    float p1_tol_frac;
+    uint32_t p1_confirm_frames;
+    float p3_tol_frac;
+    uint32_t p3_confirm_frames;
+    float p3_min_n2c_pct;
+    uint32_t p3_hold_frames; /* after an engine event: no P3 check */
+    decu_tab_t p3_p1;        /* N2c % -> P3/P1, steady operating line */
+    decu_tab_t intake_rec;   /* Mach -> intake recovery (subsonic part) */
+    float duct_loss_frac;    /* inlet duct total-pressure loss */
+} decu_mon_cfg_t;
+
 typedef struct {
     float n1_ref_rpm;
     float n2_ref_rpm;
     float spd_tol_pct; /* lane cross-check tolerance */
     float tbt_tol_k;
     decu_tab_t noz_pr; /* N1c % -> pjp/p1 (the nozzle schedule) */
+    const decu_mon_cfg_t *cfg;
 } decu_mon_sens_params_t;
 
 /* Air data the accommodation uses (aircraft bus). */
@@ -108,6 +139,36 @@ typedef struct {
     float alt_m;
     float mach;
 } decu_mon_air_t;
+
+/* Smallest and largest disagreement seen while a check was armed, since
+ * the process started (kept over a quick start and a DECU reset). */
+typedef struct {
+    bool valid;
+    float t1_k[2]; /* T1 - lagged FCS total temperature, K */
+    float p1[2];   /* P1 / estimate - 1 */
+    float p3[2];   /* P3 / estimate - 1 */
+} decu_mon_an_stats_t;
+
+/* Analytic redundancy of the single lanes: the estimate, the disagreement
+ * now, the frames beyond the tolerance, and the largest disagreement seen
+ * while armed (normal operation: reported at exit, docs/monitoring.md). */
+typedef struct {
+    bool t1_init;
+    float t1_lag_k;   /* FCS total temperature through the probe's lag */
+    float t1_err_k;   /* T1 - t1_lag_k */
+    float p1_est_pa;  /* ISA x ram x intake recovery */
+    float p1_err;     /* P1 / p1_est - 1 */
+    float p3_est_pa;  /* P1 x P3/P1(N2c) */
+    float p3_err;     /* P3 / p3_est - 1 */
+    bool p3_armed;
+    uint32_t n_t1;    /* frames beyond the tolerance */
+    uint32_t n_p1;
+    uint32_t n_p3;
+    uint32_t hold;    /* frames left without the P3 check (engine event) */
+    bool engine_running; /* set by the application before the step */
+    bool engine_event;   /* surge, flame-out, stall active (the frame before) */
+    decu_mon_an_stats_t st;
+} decu_mon_analytic_t;
 
 typedef struct {
     float last; /* last reading */
@@ -130,6 +191,7 @@ typedef struct {
 
 typedef struct {
     decu_eio_in_t out; /* validated, accommodated inputs for decu_inproc */
+    decu_mon_analytic_t an; /* single-lane analytic checks (T1, P1, P3) */
     decu_mon_chan_t ch[DECU_SIG_N];
     uint8_t status[DECU_SIG_N]; /* decu_mon_fail_t now (latched kind, or STALE) */
     uint32_t xc_frames[3];      /* N1, N2, TBT pairs apart */
@@ -162,6 +224,9 @@ void decu_mon_sens_step(decu_mon_sens_t *s, const decu_mon_sens_params_t *p,
                         const decu_eio_in_t *in, const decu_mon_air_t *air, decu_fault_t *f,
                         uint32_t frame, const decu_fault_freeze_t *ff);
 const char *decu_mon_sig_name(decu_mon_sig_t sig);
+/* Fill C from the generated tables (group `monitor`); false: unusable (a
+ * table not ascending), the image was built from a broken data file. */
+bool decu_mon_cfg_load(decu_mon_cfg_t *c);
 const char *decu_mon_fail_name(uint8_t why);
 
 #endif /* DECU_MON_SENS_H */

@@ -15,6 +15,10 @@ What is generated (names: decu_sched_<group>_<key path joined by _>):
   - every number of the sched file's groups `schedules` and `decu` as
     `const float`; every array of numbers as `const float[]` with a length
     macro DECU_SCHED_<NAME>_LEN; nested groups add their name to the path;
+  - group `monitor` (build_monitor): the DECU monitor thresholds, every key
+    known and range-checked (per-signal arrays in decu_mon_sig_t order), plus
+    the engine file's intake recovery and inlet duct loss for the P1 check
+    (decu_sched_engine_intake_recovery_*, decu_sched_engine_inlet_duct_dp);
   - group `engine`: the engine file's reference speeds (design.n1_ref_rpm,
     design.n2_ref_rpm) and design speeds (design.n1_rpm, design.n2_rpm), so the
     firmware's percent speeds come from the same source as the model's;
@@ -276,11 +280,121 @@ def lookup(root, dotted):
     return s
 
 
+# ---------------------------------------------------------------------------
+# Group `monitor`: the DECU monitor thresholds (MSENS lane; docs/monitoring.md)
+# ---------------------------------------------------------------------------
+
+MONITOR_GROUP = "monitor"
+MONITOR_SIGNALS = ("n1_a", "n1_b", "n2_a", "n2_b", "t1", "p1", "p3", "pjp", "tbt_a", "tbt_b",
+                   "pfuel", "flame", "lvdt_mmv", "lvdt_vigv", "lvdt_noz", "lvdt_rh0", "lvdt_rh1")
+# every key of the group: (path, kind, lo, hi); kind 'n' number, 'i' integer >= 1,
+# 's' per-signal array, 'b' per-signal array of 0/1, 't' breakpoints (ascending), 'v' values
+MONITOR_KEYS = (
+    ("sig.lo_range", "s", -1e8, 1e8), ("sig.hi_range", "s", -1e8, 1e8),
+    ("sig.rate_per_s", "s", 0.0, 1e9), ("sig.noise2", "s", 0.0, 1e7), ("sig.frozen", "b", 0, 1),
+    ("counter.latch", "i", 1, 1000), ("counter.inc_range", "i", 1, 1000),
+    ("counter.inc_rate", "i", 1, 1000), ("counter.inc_noise", "i", 1, 1000),
+    ("counter.frozen_s", "n", 0.05, 60.0), ("xcheck_confirm_s", "n", 0.007, 10.0),
+    ("analytic.t1_tol_k", "n", 0.1, 50.0), ("analytic.t1_lag_s", "n", 0.0, 30.0),
+    ("analytic.t1_confirm_s", "n", 0.007, 30.0), ("analytic.p1_tol_frac", "n", 0.001, 0.5),
+    ("analytic.p1_confirm_s", "n", 0.007, 30.0), ("analytic.p3_tol_frac", "n", 0.01, 1.0),
+    ("analytic.p3_confirm_s", "n", 0.007, 30.0), ("analytic.p3_min_n2c_pct", "n", 0.0, 120.0),
+    ("analytic.p3_hold_s", "n", 0.0, 60.0), ("analytic.p3_p1.n2c_pct", "t", 0.0, 150.0),
+    ("analytic.p3_p1.ratio", "v", 1.0, 100.0),
+    ("comms.eng_lost_frames", "i", 1, 140), ("comms.acft_lost_frames", "i", 1, 140),
+    ("comms.acft_safe_s", "n", 0.007, 60.0), ("comms.e2e_limit", "i", 1, 1000),
+    ("comms.e2e_leak_frames", "i", 1, 10000), ("comms.bus_off_check_frames", "i", 1, 10000),
+    ("comms.acft_bus_off_recovery_s", "n", 0.007, 10.0),
+)
+# the engine file's intake data the P1 check needs (one source with the model)
+MONITOR_ENGINE_KEYS = (("losses.intake_recovery.mach", "t", 0.0, 5.0),
+                       ("losses.intake_recovery.recovery", "v", 0.5, 1.0),
+                       ("losses.inlet_duct_dp", "n", 0.0, 0.5))
+
+
+def monitor_value(src, s, path, kind, lo, hi):
+    """check one key of the monitor group; the values as floats"""
+    if kind in ("n", "i"):
+        if s.kind not in ("int", "float"):
+            raise CfgError(src, s.line, "key '%s': a number expected" % path)
+        v = [float(s.value)]
+    else:
+        if s.kind != "array" or not s.value or any(e.kind not in ("int", "float") for e in s.value):
+            raise CfgError(src, s.line, "key '%s': an array of numbers expected" % path)
+        v = [float(e.value) for e in s.value]
+    n_sig = len(MONITOR_SIGNALS)
+    if kind in ("s", "b") and len(v) != n_sig:
+        raise CfgError(src, s.line, "key '%s': %d values expected, one per signal (%s), got %d" %
+                       (path, n_sig, " ".join(MONITOR_SIGNALS), len(v)))
+    for x in v:
+        if not (lo <= x <= hi) or (kind == "i" and x != int(x)) or (kind == "b" and x not in (0, 1)):
+            raise CfgError(src, s.line, "key '%s': value %r outside %s..%s%s" %
+                           (path, x, lo, hi, " (integer)" if kind in ("i", "b") else ""))
+    if kind == "t" and any(b <= a for a, b in zip(v, v[1:])):
+        raise CfgError(src, s.line, "key '%s': breakpoints must ascend" % path)
+    return v
+
+
+def build_monitor(engine_path, eroot, sched_path, sroot, entries):
+    """group `monitor` of the sched file (every key known and checked) and the
+    engine file's intake data -> entries decu_sched_monitor_*"""
+    g = sroot.member(MONITOR_GROUP)
+    if g is None:
+        raise CfgError(sched_path, 1, "key '%s': missing group" % MONITOR_GROUP)
+    if g.kind != "group":
+        raise CfgError(sched_path, g.line, "key '%s': must be a group { ... }" % MONITOR_GROUP)
+    known = set(k for k, _, _, _ in MONITOR_KEYS)
+
+    def leaves(s, path):
+        if s.kind == "group":
+            for k, c in s.value:
+                yield from leaves(c, path + "." + k if path else k)
+        else:
+            yield path, s
+    for path, s in leaves(g, ""):
+        if path not in known:
+            raise CfgError(sched_path, s.line, "key 'monitor.%s': unknown key" % path)
+    vals = {}
+    for path, kind, lo, hi in MONITOR_KEYS:
+        s = lookup(g, path)
+        if s is None:
+            raise CfgError(sched_path, g.line, "key 'monitor.%s': missing" % path)
+        vals[path] = monitor_value(sched_path, s, "monitor." + path, kind, lo, hi)
+        name = "decu_sched_monitor_" + path.replace(".", "_")
+        entries.append(Entry(name, "monitor." + path, vals[path], kind not in ("n", "i"),
+                             sched_path, s.line))
+    for i, sig in enumerate(MONITOR_SIGNALS):
+        if not vals["sig.lo_range"][i] < vals["sig.hi_range"][i]:
+            s = lookup(g, "sig.hi_range")
+            raise CfgError(sched_path, s.line, "key 'monitor.sig.hi_range': %s: must exceed "
+                           "lo_range" % sig)
+    if len(vals["analytic.p3_p1.n2c_pct"]) != len(vals["analytic.p3_p1.ratio"]):
+        s = lookup(g, "analytic.p3_p1.ratio")
+        raise CfgError(sched_path, s.line, "key 'monitor.analytic.p3_p1.ratio': one value per "
+                       "breakpoint of n2c_pct")
+    eng = eroot.member("engine")
+    ev = {}
+    for path, kind, lo, hi in MONITOR_ENGINE_KEYS:
+        s = lookup(eng, path) if eng is not None else None
+        if s is None:
+            raise CfgError(engine_path, eng.line if eng else 1,
+                           "key 'engine.%s': missing (the DECU's P1 check needs it)" % path)
+        ev[path] = monitor_value(engine_path, s, "engine." + path, kind, lo, hi)
+        entries.append(Entry("decu_sched_engine_" + path.split(".", 1)[1].replace(".", "_"),
+                             "engine." + path, ev[path], kind != "n", engine_path, s.line))
+    if len(ev["losses.intake_recovery.mach"]) != len(ev["losses.intake_recovery.recovery"]):
+        s = lookup(eng, "losses.intake_recovery.recovery")
+        raise CfgError(engine_path, s.line, "key 'engine.losses.intake_recovery.recovery': one "
+                       "value per breakpoint of mach")
+
+
 def build(engine_path, sched_path):
     eroot, eraw = parse_file(engine_path)
     sroot, sraw = parse_file(sched_path)
     entries = []
     for key, s in sroot.value:
+        if key == MONITOR_GROUP:
+            continue  # build_monitor
         if key not in SCHED_GROUPS:
             raise CfgError(sched_path, s.line, "key '%s': unknown group (expected %s)" %
                            (key, " and ".join(SCHED_GROUPS)))
@@ -301,6 +415,7 @@ def build(engine_path, sched_path):
                            "key 'engine.%s': missing or not a number" % k)
         entries.append(Entry("decu_sched_engine_" + k.split(".")[-1], "engine." + k,
                              [float(s.value)], False, engine_path, s.line))
+    build_monitor(engine_path, eroot, sched_path, sroot, entries)
     nm = eng.member("name")
     if nm is None or nm.kind != "string":
         raise CfgError(engine_path, nm.line if nm else eng.line, "key 'engine.name': missing string")

@@ -444,6 +444,8 @@ int mdl_sched_load(const char *path, mdl_sched_t *s, char *err, size_t err_len)
      * a quick-started plant has the strokes the DECU's staging commands */
     tab(&c, dg, "rh_staging", "frac", "zone0_share", &s->rh_z0_share, 1, 0, 1, 0, 1);
     mark_tree(dg, 0);
+    /* Group `monitor`: the DECU's monitor thresholds (schedgen); skipped too. */
+    mark_tree(opt_group(&c, config_root_setting(&cfg), "monitor"), 0);
     unknown_keys(&c, config_root_setting(&cfg), 0);
     config_destroy(&cfg);
     return c.failed ? -1 : 0;

@@ -52,7 +52,8 @@ static void test_fault_ring(void **state)
 }
 
 /* A healthy input set: engine at N1 90 %, N2 95 % of the references. */
-static const decu_mon_sens_params_t k_p = {10000.0f, 16000.0f, 2.0f, 40.0f, {NULL, NULL, 0u}};
+static decu_mon_cfg_t g_cfg; /* the generated EJ200-class monitor thresholds */
+static decu_mon_sens_params_t k_p = {10000.0f, 16000.0f, 2.0f, 40.0f, {NULL, NULL, 0u}, &g_cfg};
 
 static void healthy(decu_eio_in_t *in, uint32_t k)
 {
@@ -105,6 +106,7 @@ static void run(sfx_t *x, decu_eio_in_t *in, uint32_t frames,
 
 static void sfx_init(sfx_t *x)
 {
+    assert_true(decu_mon_cfg_load(&g_cfg));
     (void)memset(x, 0, sizeof *x);
     decu_mon_sens_init(&x->s, &k_p);
     decu_fault_init(&x->f);
@@ -229,12 +231,109 @@ static void test_sens_speed_and_p3(void **state)
     assert_true(z.s.ch[DECU_SIG_P3].latched);
 }
 
+/* Analytic redundancy of the single lanes: the engine at N2c 86.3 % (P3/P1
+ * 15.1 on the steady line), sea level static, FCS total temperature
+ * 288.15 K; T1, P1 and P3 agree with their estimates within the tolerance;
+ * a drift of each is found after tolerance / rate + the confirmation time
+ * and reverted to its model value. */
+typedef struct {
+    float t1_k_per_s;
+    float p1_pa_per_s;
+    float p3_pa_per_s;
+    float p3_step_frac; /* a sudden P3 drop (surge-like) */
+} drift_t;
+
+static void an_frame(sfx_t *x, decu_eio_in_t *in, const drift_t *d, float t_s)
+{
+    healthy(in, x->k);
+    const float w = (float)(x->k % 7u);
+    in->n2_rpm[0] = 13808.0f + w;
+    in->n2_rpm[1] = 13808.0f - w;
+    in->t1_k = 288.15f + (0.05f * w) + (d->t1_k_per_s * t_s);
+    in->p1_pa = 99306.0f + (10.0f * w) + (d->p1_pa_per_s * t_s);
+    in->p3_pa = (1.5e6f * (1.0f - d->p3_step_frac)) + (500.0f * w) + (d->p3_pa_per_s * t_s);
+    decu_mon_sens_step(&x->s, &k_p, in, &x->air, &x->f, x->k, NULL);
+    x->k++;
+}
+
+/* Frames from the drift's start to the latch of SIG (0: not latched in N). */
+static uint32_t an_run(sfx_t *x, const drift_t *d, decu_mon_sig_t sig, uint32_t n, bool running,
+                       bool event)
+{
+    static decu_eio_in_t in;
+    static const drift_t none = {0.0f, 0.0f, 0.0f, 0.0f};
+    sfx_init(x);
+    x->air.tt_k = 288.15f;
+    for (uint32_t i = 0u; i < 420u; i++) {
+        x->s.an.engine_running = running;
+        an_frame(x, &in, &none, 0.0f);
+    }
+    assert_false(x->s.sensor_fail);
+    for (uint32_t i = 1u; i <= n; i++) {
+        x->s.an.engine_running = running;
+        x->s.an.engine_event = event;
+        an_frame(x, &in, d, (float)i / 140.0f);
+        if (x->s.ch[sig].latched) {
+            return i;
+        }
+    }
+    return 0u;
+}
+
+static void test_sens_analytic(void **state)
+{
+    (void)state;
+    static sfx_t x;
+    /* healthy, engine running: armed, nothing latched, small disagreement */
+    const drift_t none = {0.0f, 0.0f, 0.0f, 0.0f};
+    assert_int_equal(an_run(&x, &none, DECU_SIG_P3, 700u, true, false), 0);
+    assert_false(x.s.sensor_fail);
+    assert_true(x.s.an.p3_armed);
+    assert_true((x.s.an.st.p3[0] > -0.02f) && (x.s.an.st.p3[1] < 0.02f));
+    assert_true((x.s.an.st.p1[0] > -0.01f) && (x.s.an.st.p1[1] < 0.01f));
+    assert_true((x.s.an.st.t1_k[0] > -0.5f) && (x.s.an.st.t1_k[1] < 0.5f));
+    /* T1 drift 2 K/s: 3 K after 1.5 s, confirmed 0.5 s later */
+    const drift_t t1 = {2.0f, 0.0f, 0.0f, 0.0f};
+    uint32_t n = an_run(&x, &t1, DECU_SIG_T1, 700u, true, false);
+    assert_true((n > 270u) && (n < 295u));
+    assert_int_equal(x.s.status[DECU_SIG_T1], DECU_MON_XCHECK);
+    assert_true(x.s.t1_air);
+    assert_float_equal(x.s.out.t1_k, 288.15f, 0.01f); /* the FCS total temperature */
+    assert_int_equal(decu_fault_get(&x.f, 0u)->code,
+                     DECU_FAULT_CLASS_SENSOR + (DECU_SIG_T1 * 8u) + DECU_MON_XCHECK);
+    /* P1 drift -3 kPa/s: 3 % (2.98 kPa) after 1 s, + 0.5 s */
+    const drift_t p1 = {0.0f, -3000.0f, 0.0f, 0.0f};
+    n = an_run(&x, &p1, DECU_SIG_P1, 700u, true, false);
+    assert_true((n > 200u) && (n < 220u));
+    assert_int_equal(x.s.status[DECU_SIG_P1], DECU_MON_XCHECK);
+    assert_true(x.s.p1_air);
+    assert_float_equal(x.s.out.p1_pa, 99306.0f, 300.0f); /* ISA x ram x recovery */
+    /* P3 drift +200 kPa/s: 15 % after about 1.1 s, + 1 s; the schedule's P3 then */
+    const drift_t p3 = {0.0f, 0.0f, 200000.0f, 0.0f};
+    n = an_run(&x, &p3, DECU_SIG_P3, 700u, true, false);
+    assert_true((n > 280u) && (n < 310u));
+    assert_int_equal(x.s.status[DECU_SIG_P3], DECU_MON_XCHECK);
+    assert_true(x.s.p3_synth);
+    assert_float_equal(x.s.out.p3_pa, 1.5e6f, 0.04e6f);
+    /* the same drift with the engine not running (start, shut-down) or an
+     * engine event (surge, flame-out: P3 collapses at the same N2): no check */
+    assert_int_equal(an_run(&x, &p3, DECU_SIG_P3, 700u, false, false), 0);
+    const drift_t drop = {0.0f, 0.0f, 0.0f, 0.4f};
+    assert_int_equal(an_run(&x, &drop, DECU_SIG_P3, 700u, true, true), 0);
+    assert_false(x.s.sensor_fail);
+    /* and the drop without an event is found at the confirmation time (1 s,
+     * after the rate check's count of the step has gone down again) */
+    n = an_run(&x, &drop, DECU_SIG_P3, 700u, true, false);
+    assert_true((n >= 140u) && (n < 160u));
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_fault_ring),
         cmocka_unit_test(test_sens_healthy_and_tbt),
         cmocka_unit_test(test_sens_speed_and_p3),
+        cmocka_unit_test(test_sens_analytic),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
