@@ -54,11 +54,48 @@ static int port_rx(decu_acft_t *ac, const hal_can_frame_t *f, uint32_t k)
                                  : pssm_can_aircraft_decu2_rx(&ac->port2, f, k);
 }
 
+/* Bus-off of the controller this frame (see decu_acft.h). */
+static void bus_state(decu_acft_t *ac)
+{
+    if (ac->sim_off) {
+        ac->off_frames++;
+        if (ac->off_frames >= ac->recovery_frames) {
+            ac->recoveries++; /* the recovery sequence is over */
+            if (ac->ctrl_fault) {
+                ac->bus_offs++; /* the fault persists: bus-off again at once */
+                ac->off_frames = 0u;
+            } else {
+                ac->sim_off = false;
+            }
+        }
+    } else if (ac->ctrl_fault) {
+        ac->sim_off = true;
+        ac->off_frames = 0u;
+        ac->bus_offs++;
+    } else {
+        /* on the bus */
+    }
+    hal_can_state_t st = HAL_CAN_STATE_STOPPED;
+    hal_can_counters_t c;
+    (void)memset(&c, 0, sizeof c);
+    const bool hal_off =
+        (hal_can_get_state(ac->bus, &st, &c) == HAL_OK) && (st == HAL_CAN_STATE_BUS_OFF);
+    if (hal_off && !ac->hal_off) {
+        ac->bus_offs++;
+    }
+    if (!hal_off && ac->hal_off) {
+        ac->recoveries++;
+    }
+    ac->hal_off = hal_off;
+    ac->bus_off = ac->sim_off || ac->hal_off;
+}
+
 void decu_acft_receive(decu_acft_t *ac, uint32_t k)
 {
     if (!ac->open) {
         return;
     }
+    bus_state(ac);
     bool more = true;
     for (uint32_t i = 0u; more && (i < ACFT_DRAIN_MAX); i++) {
         hal_can_frame_t f;
@@ -69,6 +106,8 @@ void decu_acft_receive(decu_acft_t *ac, uint32_t k)
             more = ((pst == HAL_OK) || (pst == HAL_E_OVERFLOW)) && (n != 0u);
         } else if (st != HAL_OK) {
             more = false;
+        } else if (ac->bus_off) {
+            ac->rx_dropped_off++; /* off the bus: the controller receives nothing */
         } else {
             ac->rx_frames++;
             if (port_rx(ac, &f, k) < 0) {
@@ -125,6 +164,10 @@ static void send(decu_acft_t *ac, int built, const hal_can_frame_t *f)
 {
     if ((built != 0) && (built != -PSSM_CAN_ERANGE)) {
         ac->tx_failed++;
+        return;
+    }
+    if (ac->bus_off) {
+        ac->tx_skipped_off++; /* off the bus */
         return;
     }
     if (hal_can_send(ac->bus, f) == HAL_OK) {

@@ -4,7 +4,16 @@
  * node DECU1 or DECU2 (by engine): every receive check (RTR, error frames,
  * foreign ids, DLC, E2E with re-synchronisation, ranges) is the port's; data
  * is used only while its message is fresh.  The last valid command is held
- * when the cockpit message goes stale (pla_valid tells). */
+ * when the cockpit message goes stale (pla_valid tells).
+ *
+ * Bus-off of the node's controller: from the HAL state (a real controller's
+ * bus-off, automatic recovery in the HAL) or, on the simulator's buses that
+ * have no controller (uxbus), the instructor's controller fault
+ * (SIM_CONTROL.malf_acft_bus_off, ctrl_fault): the controller goes bus-off,
+ * comes back after the recovery sequence (recovery_frames) and goes bus-off
+ * again at once while the fault persists.  While bus-off the port is off the
+ * bus: nothing received (the frames are discarded, counted) and nothing sent;
+ * the cockpit command goes stale, so the last valid command is held. */
 #ifndef DECU_ACFT_H
 #define DECU_ACFT_H
 
@@ -89,6 +98,17 @@ typedef struct {
     uint64_t rx_rejected;
     uint64_t tx_frames;
     uint64_t tx_failed;
+    /* bus-off (see above) */
+    bool ctrl_fault;          /* set by the application: simulated controller fault */
+    uint32_t recovery_frames; /* its recovery sequence (frames) */
+    bool sim_off;             /* the simulated controller is bus-off */
+    bool hal_off;             /* the HAL reports BUS_OFF */
+    bool bus_off;             /* either: off the bus this frame */
+    uint32_t off_frames;      /* frames of the simulated bus-off so far */
+    uint32_t bus_offs;        /* transitions into bus-off */
+    uint32_t recoveries;      /* transitions out of it */
+    uint64_t rx_dropped_off;  /* frames discarded while bus-off */
+    uint64_t tx_skipped_off;  /* frames not sent while bus-off */
 } decu_acft_t;
 
 void decu_acft_init(decu_acft_t *ac, uint8_t engine_id);

@@ -42,6 +42,8 @@ static void mon_comms(decu_app_t *app, uint32_t k)
                   : pssm_can_aircraft_decu2_status(&app->acft.port2,
                                                    PSSM_CAN_AIRCRAFT_DECU2_ROW_ACFT_ENG_CMD_E2);
     }
+    decu_mon_comms_acft_bus_off(&app->comms, app->acft.bus_off, app->acft.bus_offs,
+                                app->acft.recoveries, &app->fault, k, &app->ff);
     decu_mon_comms_step(&app->comms, eng, PSSM_CAN_ENGINE_IO_DECU_MSG_COUNT,
                         PSSM_CAN_ENGINE_IO_DECU_ROW_ENG_SPEEDS, cmd, app->clock, &app->fault, k,
                         &app->ff);
@@ -71,6 +73,9 @@ static void task_eio_in(void *ctx, uint64_t k)
     }
     /* lockstep: the frame source drained exactly the frames up to SYNC(k) */
     decu_eio_inputs(&app->eio, app->clock);
+    /* the instructor's aircraft-bus controller fault (SIM_CONTROL) */
+    app->acft.ctrl_fault = app->eio.malf_acft_bus_off;
+    app->acft.recovery_frames = app->mon_comms_cfg.acft_bus_off_recovery_frames;
     decu_acft_receive(&app->acft, app->clock);
     const decu_acft_inputs_t *a = &app->acft.in;
     app->cmd.pla_deg = a->pla_deg;
@@ -812,15 +817,25 @@ void decu_app_report(const decu_app_t *app)
              app->evt.buzzes, app->evt.extinctions, app->comms.eng_losses, app->comms.e2e_faults,
              app->comms.acft_losses, app->comms.bus_offs, app->fault.total,
              decu_fault_count(&app->fault), app->fault.overwritten, app->fault.clears);
+    decu_log(DECU_LOG_INFO,
+             "  aircraft bus: bus-offs %u recoveries %u outages %u; frames discarded while "
+             "bus-off %llu, not sent %llu",
+             app->acft.bus_offs, app->acft.recoveries, app->comms.acft_off_outages,
+             (unsigned long long)app->acft.rx_dropped_off,
+             (unsigned long long)app->acft.tx_skipped_off);
     const decu_mon_an_stats_t *an = &app->sens.an.st;
     if (an->t1_k[1] >= an->t1_k[0]) {
         decu_log(DECU_LOG_INFO,
                  "  analytic checks (min..max while armed): T1 - lagged FCS Tt %.2f..%.2f K; "
-                 "P1 / air-data P1 - 1 %.2f..%.2f %%; P3 / P1 x P3/P1(N2c) - 1 %.2f..%.2f %%",
+                 "P1 / air-data P1 band - 1 %.2f..%.2f %%; P3 / P1 x P3/P1(N2c) - 1 %.2f..%.2f "
+                 "%%; longest beyond the tolerance T1 %u P1 %u P3 %u frames (ending frames %u "
+                 "%u %u)",
                  (double)an->t1_k[0], (double)an->t1_k[1], 100.0 * (double)an->p1[0],
                  100.0 * (double)an->p1[1],
                  (an->p3[1] >= an->p3[0]) ? 100.0 * (double)an->p3[0] : 0.0,
-                 (an->p3[1] >= an->p3[0]) ? 100.0 * (double)an->p3[1] : 0.0);
+                 (an->p3[1] >= an->p3[0]) ? 100.0 * (double)an->p3[1] : 0.0, an->run_max[0],
+                 an->run_max[1], an->run_max[2], an->run_frame[0], an->run_frame[1],
+                 an->run_frame[2]);
     }
     report_timing("frame", &ex->frame_time);
     for (uint32_t i = 0u; i < ex->n_tasks; i++) {

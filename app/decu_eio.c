@@ -86,6 +86,7 @@ static void on_control(decu_eio_t *e)
     e->malf_decu_fail = c->malf_decu_fail != 0u;
     e->malf_lane_a_fail = c->malf_lane_a_fail != 0u;
     e->malf_lane_b_fail = c->malf_lane_b_fail != 0u;
+    e->malf_acft_bus_off = c->malf_acft_bus_off != 0u;
 }
 
 static void dispatch(decu_eio_t *e, const hal_can_frame_t *f)

@@ -73,6 +73,7 @@ typedef struct {
     bool malf_decu_fail;
     bool malf_lane_a_fail;
     bool malf_lane_b_fail;
+    bool malf_acft_bus_off; /* the aircraft-bus controller cannot stay on the bus */
     decu_eio_counters_t cnt;
 } decu_eio_t;
 

@@ -59,15 +59,22 @@ static void engine_bus(decu_mon_comms_t *c, const pssm_can_rx_status_t *sp, uint
 static void acft_bus(decu_mon_comms_t *c, const pssm_can_rx_status_t *cmd, uint32_t now,
                      decu_fault_t *f, uint32_t frame, const decu_fault_freeze_t *ff)
 {
-    const bool lost = aged(cmd, now, c->cfg.acft_lost_frames);
+    const bool aged_out = aged(cmd, now, c->cfg.acft_lost_frames);
+    const bool lost = aged_out || c->acft_off;
     if (lost && !c->acft_lost) {
         c->acft_losses++;
         c->acft_lost_frames = 0u;
         (void)decu_fault_record(f, DECU_FAULT_COMMS_ACFT_BUS, frame, ff);
-        decu_log(DECU_LOG_WARN,
-                 "monitor: aircraft bus lost (no command for %u frames), frame %u: last valid "
-                 "command held",
-                 (unsigned)(now - cmd->last_frame), frame);
+        if (aged_out) {
+            decu_log(DECU_LOG_WARN,
+                     "monitor: aircraft bus lost (no command for %u frames), frame %u: last "
+                     "valid command held",
+                     (unsigned)(now - cmd->last_frame), frame);
+        } else {
+            decu_log(DECU_LOG_WARN,
+                     "monitor: aircraft bus lost (bus-off), frame %u: last valid command held",
+                     frame);
+        }
     }
     if (lost) {
         c->acft_lost_frames++;
@@ -151,6 +158,37 @@ void decu_mon_comms_sync_timeout(decu_mon_comms_t *c, decu_fault_t *f, uint32_t 
                  "fail-fixed",
                  timeout_ms, last_frame);
     }
+}
+
+void decu_mon_comms_acft_bus_off(decu_mon_comms_t *c, bool off, uint32_t bus_offs,
+                                 uint32_t recoveries, decu_fault_t *f, uint32_t frame,
+                                 const decu_fault_freeze_t *ff)
+{
+    if (off && !c->acft_off_outage) {
+        c->acft_off_outage = true;
+        c->acft_off_outages++;
+        c->acft_off_frames = 0u;
+        (void)decu_fault_record(f, DECU_FAULT_COMMS_ACFT_BUS_OFF, frame, ff);
+        decu_log(DECU_LOG_WARN,
+                 "monitor: aircraft bus bus-off (%u), frame %u: off the bus, last valid command "
+                 "held",
+                 bus_offs, frame);
+    }
+    if (c->acft_off_outage) {
+        c->acft_off_frames++;
+        /* over when the controller is back and the command valid again */
+        if (!off && !c->acft_lost) {
+            c->acft_off_outage = false;
+            decu_fault_set_inactive(f, DECU_FAULT_COMMS_ACFT_BUS_OFF);
+            decu_log(DECU_LOG_WARN,
+                     "monitor: aircraft bus back after bus-off: %u frames, %u bus-offs, %u "
+                     "recoveries, frame %u",
+                     c->acft_off_frames, bus_offs, recoveries, frame);
+        }
+    }
+    c->acft_off = off;
+    c->acft_bus_offs = bus_offs;
+    c->acft_recoveries = recoveries;
 }
 
 bool decu_mon_comms_bus_off(decu_mon_comms_t *c, bool bus_off, decu_fault_t *f, uint32_t frame,

@@ -62,6 +62,14 @@ typedef struct {
     /* bus-off */
     uint32_t bus_offs;
     uint32_t bus_off_wait;
+    /* aircraft-bus bus-off (the port's state): an outage from the first
+     * bus-off to the first valid command after the last recovery */
+    bool acft_off;          /* bus-off this frame */
+    bool acft_off_outage;   /* an outage in progress (record written) */
+    uint32_t acft_bus_offs; /* bus-offs seen (the port's count) */
+    uint32_t acft_recoveries;
+    uint32_t acft_off_frames; /* frames of the outage so far */
+    uint32_t acft_off_outages;
     /* counts */
     uint32_t eng_losses;
     uint32_t acft_losses;
@@ -78,6 +86,13 @@ void decu_mon_comms_step(decu_mon_comms_t *c, const pssm_can_rx_status_t *const 
                          uint32_t n_rows, uint32_t speeds_row, const pssm_can_rx_status_t *cmd,
                          uint32_t now, decu_fault_t *f, uint32_t frame,
                          const decu_fault_freeze_t *ff);
+/* The aircraft-bus port's bus-off state of this frame (OFF) and its counts;
+ * called before decu_mon_comms_step: while bus-off the aircraft bus counts
+ * as lost at once (the last valid command held, the safe state after
+ * acft_safe_frames), one record 0x0506 per outage. */
+void decu_mon_comms_acft_bus_off(decu_mon_comms_t *c, bool off, uint32_t bus_offs,
+                                 uint32_t recoveries, decu_fault_t *f, uint32_t frame,
+                                 const decu_fault_freeze_t *ff);
 /* Lockstep: a wait ended without SYNC (after the first SYNC). */
 void decu_mon_comms_sync_timeout(decu_mon_comms_t *c, decu_fault_t *f, uint32_t last_frame,
                                  uint32_t timeout_ms);

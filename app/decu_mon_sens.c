@@ -436,6 +436,12 @@ static void pairs(decu_mon_sens_t *s, const decu_mon_sens_params_t *p, const dec
 /* P1 from air data: ISA pressure at the FCS (pressure) altitude x the ram
  * ratio of the FCS Mach x the intake recovery (the engine file's subsonic
  * table, MIL-E-5007D above Mach 1) x (1 - the inlet duct loss). */
+static float p1_free(const decu_mon_air_t *air)
+{
+    const float m = decu_maxf(air->mach, 0.0f);
+    return p_isa_pa(air->alt_m) * powf(1.0f + (0.2f * m * m), 3.5f);
+}
+
 static float p1_estimate(const decu_mon_cfg_t *c, const decu_mon_air_t *air)
 {
     const float m = decu_maxf(air->mach, 0.0f);
@@ -460,6 +466,11 @@ static void confirm(decu_mon_sens_t *s, const decu_mon_cfg_t *c, decu_mon_sig_t 
                     uint32_t *n, uint32_t confirm_frames)
 {
     *n = beyond ? (*n + 1u) : 0u;
+    const uint32_t i = (sig == DECU_SIG_T1) ? 0u : ((sig == DECU_SIG_P1) ? 1u : 2u);
+    if (*n > s->an.st.run_max[i]) {
+        s->an.st.run_max[i] = *n;
+        s->an.st.run_frame[i] = s->frame_now;
+    }
     if (*n >= confirm_frames) {
         force_latch(s, c, sig, DECU_MON_XCHECK);
     }
@@ -524,10 +535,21 @@ static void analytic(decu_mon_sens_t *s, const decu_mon_sens_params_t *p, const 
     } else {
         a->n_t1 = 0u;
     }
+    /* the intake loss is a dynamic-head loss: the tabulated one at full
+     * flow, none without flow (engine off, windmilling; idle in between):
+     * P1 is checked against that band */
     a->p1_est_pa = p1_estimate(c, air);
+    a->p1_free_pa = p1_free(air);
     if (in->press_fresh && !ch[DECU_SIG_P1].latched && (ch[DECU_SIG_P1].counter == 0u) &&
         (a->p1_est_pa > 1000.0f)) {
-        a->p1_err = (in->p1_pa / a->p1_est_pa) - 1.0f;
+        a->p1_err = 0.0f;
+        if (in->p1_pa < a->p1_est_pa) {
+            a->p1_err = (in->p1_pa / a->p1_est_pa) - 1.0f;
+        } else if (in->p1_pa > a->p1_free_pa) {
+            a->p1_err = (in->p1_pa / a->p1_free_pa) - 1.0f;
+        } else {
+            /* inside the band */
+        }
         track(a->st.p1, a->p1_err);
         confirm(s, c, DECU_SIG_P1, absf(a->p1_err) > c->p1_tol_frac, &a->n_p1,
                 c->p1_confirm_frames);
@@ -703,6 +725,7 @@ void decu_mon_sens_step(decu_mon_sens_t *s, const decu_mon_sens_params_t *p,
                         uint32_t frame, const decu_fault_freeze_t *ff)
 {
     s->frames++;
+    s->frame_now = frame;
     s->out = *in;
     check_all(s, p->cfg, in);
     const float t1 = (in->temps_fresh && !s->ch[DECU_SIG_T1].latched && (in->t1_k > 150.0f))

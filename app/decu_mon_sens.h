@@ -147,6 +147,8 @@ typedef struct {
     float t1_k[2]; /* T1 - lagged FCS total temperature, K */
     float p1[2];   /* P1 / estimate - 1 */
     float p3[2];   /* P3 / estimate - 1 */
+    uint32_t run_max[3];   /* T1, P1, P3: longest run of frames beyond the tolerance */
+    uint32_t run_frame[3]; /* the SIM_SYNC frame of its last frame */
 } decu_mon_an_stats_t;
 
 /* Analytic redundancy of the single lanes: the estimate, the disagreement
@@ -156,7 +158,8 @@ typedef struct {
     bool t1_init;
     float t1_lag_k;   /* FCS total temperature through the probe's lag */
     float t1_err_k;   /* T1 - t1_lag_k */
-    float p1_est_pa;  /* ISA x ram x intake recovery */
+    float p1_est_pa;  /* ISA x ram x intake recovery (the loss at full flow) */
+    float p1_free_pa; /* ISA x ram (no intake loss: no flow) */
     float p1_err;     /* P1 / p1_est - 1 */
     float p3_est_pa;  /* P1 x P3/P1(N2c) */
     float p3_err;     /* P3 / p3_est - 1 */
@@ -200,6 +203,7 @@ typedef struct {
     float n1c_pct; /* of the validated inputs */
     float n2c_pct;
     uint32_t frames;
+    uint32_t frame_now; /* SIM_SYNC frame of this step */
     /* summary */
     bool sensor_fail; /* any latched fault */
     bool lane_fail;   /* a lane of a pair isolated (the other kept) */

@@ -42,6 +42,7 @@ typedef enum {
     K_DECU_CPU,
     K_DECU_NVM,
     K_DECU_TX_STOP,
+    K_DECU_ACFT_BUS_OFF,
     K_RH_EXTINCTION, /* plant malfunctions of the MALF lane (rig_plant.c, model/) */
     K_RH_BUZZ,
     K_RH_SCREECH,
@@ -283,6 +284,15 @@ static const entry_t k_fixed[] = {
      false},
     {{"tx_stop", "decu", "none", false, "instructor clear (SIM_CONTROL flag off)"},
      K_DECU_TX_STOP,
+     -1,
+     -1,
+     NOPAR,
+     false,
+     false},
+    {{"acft_bus_off", "decu", "none", false,
+      "instructor clear (SIM_CONTROL flag off): the DECU's aircraft-bus controller goes bus-off "
+      "and again after each recovery while set"},
+     K_DECU_ACFT_BUS_OFF,
      -1,
      -1,
      NOPAR,
@@ -757,6 +767,9 @@ static void apply(rig_t *rig, int ei, const entry_t *x, const double *v, double 
         break;
     case K_DECU_TX_STOP:
         c->malf_tx_stop = flag;
+        break;
+    case K_DECU_ACFT_BUS_OFF:
+        c->malf_acft_bus_off = flag;
         break;
     case K_RH_EXTINCTION:
         pm->rh_extinguish = on;

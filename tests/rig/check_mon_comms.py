@@ -75,5 +75,39 @@ if s:
     check(all(x["status_mode"] == "2" for x in r[k + 7:555]), "acft_loss: DECU mode REVERSIONARY in the safe state")
 check("code 0x0502" in faults, "acft_loss: fault record 0x0502 read back")
 check(running(r, 0), "acft_loss: no shut-down")
+# aircraft-bus bus-off (the instructor's controller fault 2.0 .. 3.5 s, frames 280 .. 490;
+# SIM_CONTROL every 14 frames, the recovery sequence 14 frames)
+r, log, faults, rc = load("acft_bus_off")
+check(rc == "0", "acft_bus_off: rig exit %s" % rc)
+o = re.search(r"aircraft bus bus-off \((\d+)\), frame (\d+): off the bus", log)
+l = re.search(r"aircraft bus lost \(bus-off\), frame (\d+)", log)
+s = re.search(r"aircraft bus lost 1 s, frame (\d+): safe state", log)
+b = re.search(r"aircraft bus back after bus-off: (\d+) frames, (\d+) bus-offs, (\d+) recoveries, frame (\d+)", log)
+st = re.search(r"aircraft bus: bus-offs (\d+) recoveries (\d+) outages (\d+)", log)
+k0 = int(o.group(2)) if o else -1
+check(o is not None and 280 <= k0 <= 280 + 15, "acft_bus_off: bus-off seen at frame %d (fault from 280, SIM_CONTROL every 14 frames)" % k0)
+check(l is not None and int(l.group(1)) == k0, "acft_bus_off: aircraft bus lost in the same frame (%s)" % (l.group(1) if l else None))
+check(s is not None and int(s.group(1)) == k0 + 139, "acft_bus_off: safe state 1 s later (frame %s)" % (s.group(1) if s else None))
+kb = int(b.group(4)) if b else -1
+check(b is not None and 490 <= kb <= 490 + 15 + 14 + 3,
+      "acft_bus_off: back on the bus at frame %d (cleared at 490: the flag within 15, the running recovery sequence within 14, the command within 3)" % kb)
+if b and st:
+    n_off, n_rec = int(st.group(1)), int(st.group(2))
+    # a bus-off at the first fault frame, then one per recovery attempt while the fault persists
+    check(n_off == n_rec and 14 <= n_off <= 17, "acft_bus_off: %d bus-offs, %d recoveries, %d outage(s) (1.5 s / 0.1 s recovery)" % (n_off, n_rec, int(st.group(3))))
+    check(int(st.group(3)) == 1, "acft_bus_off: one outage")
+if o and s and b:
+    # the DECU off the bus: the rig sees its words stale (acft_valid bits 0)
+    check(all(int(float(x["acft_valid"])) == 0 for x in r[k0 + 30:kb - 14]), "acft_bus_off: the DECU's aircraft-bus words stale at the rig while off the bus")
+    check(all(int(float(x["acft_valid"])) != 0 for x in r[kb + 30:]), "acft_bus_off: the DECU's words fresh again after the recovery")
+    # the last valid command (PLA 110) held: reheat lit although the pilot went to 60 at frame 350
+    ks = int(s.group(1))
+    check(all(x["rh_lit"] == "1" for x in r[k0:ks]), "acft_bus_off: last valid command held (reheat on from %d to the safe state, pilot at PLA 60 from 350)" % k0)
+    check(all(x["rh_lit"] == "0" for x in r[ks + 140:kb]), "acft_bus_off: reheat out in the safe state")
+    n_end, n_safe = float(r[-1]["n1_pct"]), float(r[kb - 1]["n1_pct"])
+    check(n_end < n_safe - 2.0, "acft_bus_off: PLA 60 followed after the recovery (N1 %.1f %% -> %.1f %%)" % (n_safe, n_end))
+check("code 0x0506" in faults, "acft_bus_off: fault record 0x0506 (aircraft bus-off) read back")
+check("code 0x0502" in faults, "acft_bus_off: fault record 0x0502 (aircraft bus lost) read back")
+check(running(r, 0), "acft_bus_off: no shut-down")
 print("%d check(s) failed" % len(bad) if bad else "all comms checks passed")
 sys.exit(1 if bad else 0)

@@ -11,7 +11,16 @@
 #  acft_loss the cockpit command lost 2..4 s (acft_cmd_loss) at max reheat:
 #            lost within 3 frames of the first missing message, last command
 #            held, after 1 s the safe state (max dry, reheat cancelled), back
-#            within 10 frames.
+#            within 10 frames;
+#  acft_bus_off the DECU's aircraft-bus controller bus-off 2.0..3.5 s (the
+#            instructor's acft_bus_off: SIM_CONTROL, every 14 frames; on the
+#            uxbus, which has no controller, the DECU simulates its
+#            controller) at max reheat, the pilot to PLA 60 at 2.5 s: bus-off
+#            seen in the frame the flag arrives, off the bus (the rig sees the
+#            DECU's words stale), the last valid command held (reheat on
+#            despite PLA 60), the safe state after 1 s, a bus-off again after
+#            every 0.1 s recovery while the fault persists (counted), back
+#            on the bus after the recovery that follows the clear, PLA 60 then.
 # tests/rig/check_mon_comms.py checks the DECU's log, trace and fault records.
 set -u
 ROOT=${PSSM_ROOT:-$(cd "$(dirname "$0")/../.." && pwd)}
@@ -46,5 +55,8 @@ mon_run "$OUT/eio_mute.cfg" "$OUT/eio_mute"
 mon_scen "$OUT/acft_loss.cfg" acft_loss 6 3048 1.0 running 110 '' \
     '{ t_s = 2.0; name = "acft_cmd_loss"; }, { t_s = 4.0; name = "acft_cmd_loss"; clear = true; }'
 mon_run "$OUT/acft_loss.cfg" "$OUT/acft_loss"
+mon_scen "$OUT/acft_bus_off.cfg" acft_bus_off 5 3048 1.0 running 110 '{ t_s = 2.5; pla_deg = 60.0; }' \
+    '{ t_s = 2.0; name = "acft_bus_off"; }, { t_s = 3.5; name = "acft_bus_off"; clear = true; }'
+mon_run "$OUT/acft_bus_off.cfg" "$OUT/acft_bus_off"
 /usr/bin/python3 tests/rig/check_mon_comms.py "$OUT" || exit 1
 echo "PASS comms loss"
