@@ -139,7 +139,7 @@ static void test_every_key_round_trips(void **state)
         config_read_file(&ec, g_eng) != CONFIG_TRUE) {
         fail_msg("libconfig cannot read %s / %s", g_sch, g_eng);
     }
-    int n_sched = 0, n_decu = 0;
+    int n_sched = 0, n_decu = 0, n_mon = 0;
     for (size_t i = 0; i < decu_sched_index_n; ++i) {
         const decu_sched_index_t *e = &decu_sched_index[i];
         bool from_engine = strncmp(e->path, "engine.", 7) == 0;
@@ -149,17 +149,21 @@ static void test_every_key_round_trips(void **state)
         }
         n_sched += strncmp(e->path, "schedules.", 10) == 0;
         n_decu += strncmp(e->path, "decu.", 5) == 0;
+        n_mon += strncmp(e->path, "monitor.", 8) == 0;
         /* the C name: decu_sched_ + the path with dots as underscores; the
-         * engine file's keys: decu_sched_engine_ + the key */
+         * engine file's keys: decu_sched_engine_ + the path below its first
+         * group (design.n1_ref_rpm -> n1_ref_rpm, losses.intake_recovery.mach
+         * -> intake_recovery_mach) */
         char want[200];
         if (from_engine) {
-            snprintf(want, sizeof want, "decu_sched_engine_%s", strrchr(e->path, '.') + 1);
+            const char *k = strchr(e->path + 7, '.');
+            snprintf(want, sizeof want, "decu_sched_engine_%s", k ? k + 1 : "?");
         } else {
             snprintf(want, sizeof want, "decu_sched_%s", e->path);
-            for (char *q = want; *q; ++q) {
-                if (*q == '.') {
-                    *q = '_';
-                }
+        }
+        for (char *q = want; *q; ++q) {
+            if (*q == '.') {
+                *q = '_';
             }
         }
         assert_string_equal(e->name, want);
@@ -187,6 +191,7 @@ static void test_every_key_round_trips(void **state)
     }
     assert_int_equal(n_sched, count_leaves(config_lookup(&sc, "schedules")));
     assert_int_equal(n_decu, count_leaves(config_lookup(&sc, "decu")));
+    assert_int_equal(n_mon, count_leaves(config_lookup(&sc, "monitor")));
     /* the DECU data the contract names are there */
     static const char *const need[] = {"decu.lp_pi.n1c_pct",
                                        "decu.lp_pi.kp_kgps_per_pct",

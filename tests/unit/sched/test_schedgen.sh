@@ -64,9 +64,20 @@ check_err nodecu "$T/nodecu.cfg" 1 "key 'decu': missing group"
 check_err missing "$T/none.cfg" 0 "cannot read file"
 sed 's/n2_ref_rpm = 16800.0;//' "$E" >"$T/eng.cfg"
 check_err engine_key "$T/eng.cfg" "$(grep -n 'design = {' "$E" | cut -d: -f1)" "engine.design.n2_ref_rpm': missing" "$T/eng.cfg"
+# group monitor (build_monitor): every key known, per-signal arrays complete, ranges
+mk mon_typo; sed -i 's/p3_tol_frac = 0.15;/p3_tol_fraq = 0.15;/' "$T/mon_typo.cfg"
+check_err mon_typo "$T/mon_typo.cfg" "$(grep -n 'p3_tol_frac = 0.15;' "$S" | cut -d: -f1)" "monitor.analytic.p3_tol_fraq': unknown key"
+mk mon_len; sed -i 's/frozen = \[ 0, 0, 0, 0, 1,/frozen = [ 0, 0, 0, 1,/' "$T/mon_len.cfg"
+check_err mon_len "$T/mon_len.cfg" "$(grep -n 'frozen = \[' "$S" | cut -d: -f1)" "monitor.sig.frozen': 17 values expected"
+mk mon_range; sed -i 's/t1_tol_k = 3.0;/t1_tol_k = 300.0;/' "$T/mon_range.cfg"
+check_err mon_range "$T/mon_range.cfg" "$(grep -n 't1_tol_k = 3.0;' "$S" | cut -d: -f1)" "monitor.analytic.t1_tol_k': value 300.0 outside"
+mk mon_order; sed -i 's/n2c_pct = \[ 60.0, 62.867,/n2c_pct = [ 63.0, 62.867,/' "$T/mon_order.cfg"
+check_err mon_order "$T/mon_order.cfg" "$(grep -n 'p3_p1 = { n2c_pct' "$S" | cut -d: -f1)" "p3_p1.n2c_pct': breakpoints must ascend"
+mk mon_none; sed -i '/^monitor = {/,$d' "$T/mon_none.cfg"
+check_err mon_none "$T/mon_none.cfg" 1 "key 'monitor': missing group"
 
 if [ "$fails" -ne 0 ]; then
     echo "$fails failure(s)"
     exit 1
 fi
-echo "schedgen: reproducible for both engines, 11 broken inputs rejected with file:line"
+echo "schedgen: reproducible for both engines, 16 broken inputs rejected with file:line"
