@@ -825,17 +825,16 @@ void decu_app_report(const decu_app_t *app)
              (unsigned long long)app->acft.tx_skipped_off);
     const decu_mon_an_stats_t *an = &app->sens.an.st;
     if (an->t1_k[1] >= an->t1_k[0]) {
-        decu_log(DECU_LOG_INFO,
-                 "  analytic checks (min..max while armed): T1 - lagged FCS Tt %.2f..%.2f K; "
-                 "P1 / air-data P1 band - 1 %.2f..%.2f %%; P3 / P1 x P3/P1(N2c) - 1 %.2f..%.2f "
-                 "%%; longest beyond the tolerance T1 %u P1 %u P3 %u frames (ending frames %u "
-                 "%u %u)",
-                 (double)an->t1_k[0], (double)an->t1_k[1], 100.0 * (double)an->p1[0],
-                 100.0 * (double)an->p1[1],
-                 (an->p3[1] >= an->p3[0]) ? 100.0 * (double)an->p3[0] : 0.0,
-                 (an->p3[1] >= an->p3[0]) ? 100.0 * (double)an->p3[1] : 0.0, an->run_max[0],
-                 an->run_max[1], an->run_max[2], an->run_frame[0], an->run_frame[1],
-                 an->run_frame[2]);
+        decu_log(
+            DECU_LOG_INFO,
+            "  analytic checks (min..max while armed): T1 - lagged FCS Tt %.2f..%.2f K; "
+            "P1 / air-data P1 band - 1 %.2f..%.2f %%; P3 / P1 x P3/P1(N2c) - 1 %.2f..%.2f "
+            "%%; longest beyond the tolerance T1 %u P1 %u P3 %u frames (ending frames %u "
+            "%u %u)",
+            (double)an->t1_k[0], (double)an->t1_k[1], 100.0 * (double)an->p1[0],
+            100.0 * (double)an->p1[1], (an->p3[1] >= an->p3[0]) ? 100.0 * (double)an->p3[0] : 0.0,
+            (an->p3[1] >= an->p3[0]) ? 100.0 * (double)an->p3[1] : 0.0, an->run_max[0],
+            an->run_max[1], an->run_max[2], an->run_frame[0], an->run_frame[1], an->run_frame[2]);
     }
     report_timing("frame", &ex->frame_time);
     for (uint32_t i = 0u; i < ex->n_tasks; i++) {

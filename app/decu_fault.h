@@ -52,7 +52,7 @@
 #define DECU_FAULT_COMMS_E2E        0x0503u /* E2E faults on one message over the limit */
 #define DECU_FAULT_COMMS_BUS_OFF    0x0504u
 #define DECU_FAULT_COMMS_AIR_DATA   0x0505u
-#define DECU_FAULT_COMMS_ACFT_BUS_OFF 0x0506u /* aircraft-bus controller bus-off */
+#define DECU_FAULT_COMMS_ACFT_BOFF  0x0506u /* aircraft-bus controller bus-off */
 
 /* Freeze-frame: the key inputs when the fault was recorded. */
 typedef struct {

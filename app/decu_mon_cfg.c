@@ -9,8 +9,9 @@
 
 #define CFG_FRAME_HZ 140.0f
 
-#if (DECU_SCHED_MONITOR_SIG_LO_RANGE_LEN != 17u) || (DECU_SCHED_MONITOR_SIG_HI_RANGE_LEN != 17u) || \
-    (DECU_SCHED_MONITOR_SIG_RATE_PER_S_LEN != 17u) ||                                           \
+#if (DECU_SCHED_MONITOR_SIG_LO_RANGE_LEN != 17u) ||                                                \
+    (DECU_SCHED_MONITOR_SIG_HI_RANGE_LEN != 17u) ||                                                \
+    (DECU_SCHED_MONITOR_SIG_RATE_PER_S_LEN != 17u) ||                                              \
     (DECU_SCHED_MONITOR_SIG_NOISE2_LEN != 17u) || (DECU_SCHED_MONITOR_SIG_FROZEN_LEN != 17u)
 #error "monitor.sig: one value per signal, decu_mon_sig_t order (17)"
 #endif

@@ -168,7 +168,7 @@ void decu_mon_comms_acft_bus_off(decu_mon_comms_t *c, bool off, uint32_t bus_off
         c->acft_off_outage = true;
         c->acft_off_outages++;
         c->acft_off_frames = 0u;
-        (void)decu_fault_record(f, DECU_FAULT_COMMS_ACFT_BUS_OFF, frame, ff);
+        (void)decu_fault_record(f, DECU_FAULT_COMMS_ACFT_BOFF, frame, ff);
         decu_log(DECU_LOG_WARN,
                  "monitor: aircraft bus bus-off (%u), frame %u: off the bus, last valid command "
                  "held",
@@ -179,7 +179,7 @@ void decu_mon_comms_acft_bus_off(decu_mon_comms_t *c, bool off, uint32_t bus_off
         /* over when the controller is back and the command valid again */
         if (!off && !c->acft_lost) {
             c->acft_off_outage = false;
-            decu_fault_set_inactive(f, DECU_FAULT_COMMS_ACFT_BUS_OFF);
+            decu_fault_set_inactive(f, DECU_FAULT_COMMS_ACFT_BOFF);
             decu_log(DECU_LOG_WARN,
                      "monitor: aircraft bus back after bus-off: %u frames, %u bus-offs, %u "
                      "recoveries, frame %u",

@@ -143,8 +143,8 @@ static void chan_check(decu_mon_chan_t *c, const sig_cfg_t *cfg, float x, bool f
     if (!new_sample) {
         c->same_frames++;
         const float margin = 0.02f * (cfg->hi - cfg->lo);
-        if (cfg->frozen && (c->same_frames >= cfg->c->frozen_frames) &&
-            (x > (cfg->lo + margin)) && (x < (cfg->hi - margin))) {
+        if (cfg->frozen && (c->same_frames >= cfg->c->frozen_frames) && (x > (cfg->lo + margin)) &&
+            (x < (cfg->hi - margin))) {
             chan_fail(c, DECU_MON_FROZEN, cfg->c->latch);
         }
         return;
@@ -465,8 +465,19 @@ static void track(float mm[2], float e)
 static void confirm(decu_mon_sens_t *s, const decu_mon_cfg_t *c, decu_mon_sig_t sig, bool beyond,
                     uint32_t *n, uint32_t confirm_frames)
 {
-    *n = beyond ? (*n + 1u) : 0u;
-    const uint32_t i = (sig == DECU_SIG_T1) ? 0u : ((sig == DECU_SIG_P1) ? 1u : 2u);
+    if (beyond) {
+        *n += 1u;
+    } else {
+        *n = 0u;
+    }
+    uint32_t i = 2u;
+    if (sig == DECU_SIG_T1) {
+        i = 0u;
+    } else if (sig == DECU_SIG_P1) {
+        i = 1u;
+    } else {
+        /* P3 */
+    }
     if (*n > s->an.st.run_max[i]) {
         s->an.st.run_max[i] = *n;
         s->an.st.run_frame[i] = s->frame_now;
@@ -523,7 +534,8 @@ static void analytic(decu_mon_sens_t *s, const decu_mon_sens_params_t *p, const 
         a->t1_lag_k = air->tt_k;
         a->t1_init = true;
     } else if (c->t1_lag_s > 0.0f) {
-        a->t1_lag_k += (1.0f - expf(-1.0f / (MON_FRAME_HZ * c->t1_lag_s))) * (air->tt_k - a->t1_lag_k);
+        a->t1_lag_k +=
+            (1.0f - expf(-1.0f / (MON_FRAME_HZ * c->t1_lag_s))) * (air->tt_k - a->t1_lag_k);
     } else {
         a->t1_lag_k = air->tt_k;
     }

@@ -144,9 +144,9 @@ typedef struct {
  * the process started (kept over a quick start and a DECU reset). */
 typedef struct {
     bool valid;
-    float t1_k[2]; /* T1 - lagged FCS total temperature, K */
-    float p1[2];   /* P1 / estimate - 1 */
-    float p3[2];   /* P3 / estimate - 1 */
+    float t1_k[2];         /* T1 - lagged FCS total temperature, K */
+    float p1[2];           /* P1 / estimate - 1 */
+    float p3[2];           /* P3 / estimate - 1 */
     uint32_t run_max[3];   /* T1, P1, P3: longest run of frames beyond the tolerance */
     uint32_t run_frame[3]; /* the SIM_SYNC frame of its last frame */
 } decu_mon_an_stats_t;
@@ -164,10 +164,10 @@ typedef struct {
     float p3_est_pa;  /* P1 x P3/P1(N2c) */
     float p3_err;     /* P3 / p3_est - 1 */
     bool p3_armed;
-    uint32_t n_t1;    /* frames beyond the tolerance */
+    uint32_t n_t1; /* frames beyond the tolerance */
     uint32_t n_p1;
     uint32_t n_p3;
-    uint32_t hold;    /* frames left without the P3 check (engine event) */
+    uint32_t hold;       /* frames left without the P3 check (engine event) */
     bool engine_running; /* set by the application before the step */
     bool engine_event;   /* surge, flame-out, stall active (the frame before) */
     decu_mon_an_stats_t st;
@@ -193,7 +193,7 @@ typedef struct {
 } decu_mon_chan_t;
 
 typedef struct {
-    decu_eio_in_t out; /* validated, accommodated inputs for decu_inproc */
+    decu_eio_in_t out;      /* validated, accommodated inputs for decu_inproc */
     decu_mon_analytic_t an; /* single-lane analytic checks (T1, P1, P3) */
     decu_mon_chan_t ch[DECU_SIG_N];
     uint8_t status[DECU_SIG_N]; /* decu_mon_fail_t now (latched kind, or STALE) */
