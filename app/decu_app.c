@@ -134,11 +134,12 @@ static void task_mon_evt(void *ctx, uint64_t k)
         decu_mon_evt_init(&app->evt);
         return;
     }
-    decu_mon_evt_step(&app->evt, &app->evt_par, &app->ip.m, !app->sens.p3_synth,
-                      app->ctl.d.wf_dem_kgps, &app->lg, &app->cmd, app->acft.in.alt_m, &app->fault,
-                      (uint32_t)k, &app->ff);
+    const decu_mon_evt_measured_t meas = {!app->sens.p3_synth, !app->sens.n1_synth,
+                                          !app->sens.n2_synth};
+    decu_mon_evt_step(&app->evt, &app->evt_par, &app->ip.m, &meas, app->ctl.d.wf_dem_kgps, &app->lg,
+                      &app->cmd, app->acft.in.alt_m, &app->fault, (uint32_t)k, &app->ff);
     /* the monitors' requests on what the logic sees */
-    if (app->evt.rh_cancel || app->sens.rh_inhibit || app->act.rh_inhibit) {
+    if (app->evt.rh_off || app->sens.rh_inhibit || app->act.rh_inhibit) {
         app->cmd.reheat_enable = false;
     }
     if (app->evt.fuel_cut) {
@@ -263,8 +264,10 @@ static void task_eio_out(void *ctx, uint64_t k)
         o.cur_ma[a] = app->hw.cur_ma[a];
         o.dem_frac[a] = app->hw.dem_frac[a];
     }
-    o.hpsov_open = app->hw.hpsov_open;
-    o.start_valve_open = app->hw.start_valve_open;
+    /* the protections' own paths (decu_mon_evt): overspeed / ground
+     * over-temperature close the HP cock, a start abort dry-motors */
+    o.hpsov_open = app->hw.hpsov_open && !app->evt.hpsov_shut;
+    o.start_valve_open = app->hw.start_valve_open || app->evt.motor_on;
     o.ign_a_on = app->hw.ign_a_on || app->evt.ign_on; /* auto-relight (decu_mon_evt) */
     o.ign_b_on = app->hw.ign_b_on || app->evt.ign_on;
     o.ign_rh_on = app->hw.ign_rh_on;
@@ -354,7 +357,7 @@ static void acft_words(const decu_app_t *app, decu_acft_out_t *o)
     o->caut_sensor_fail = sv->sensor_fail;
     o->caut_lane_fail = !o->lane_a_ok || !o->lane_b_ok || sv->lane_fail;
     o->caut_tbt_dual_fail = (app->ip.m.tbt_lanes_ok == 0u) || sv->tbt_dual;
-    o->caut_n1_limit_reduced = o->caut_tbt_dual_fail;
+    o->caut_n1_limit_reduced = o->caut_tbt_dual_fail || ev->ot_reduced;
     o->caut_rh_inhibited = (app->lg.rh == DECU_RH_INHIBITED) || app->sens.rh_inhibit ||
                            app->act.rh_inhibit || app->comms.acft_safe;
     o->caut_rh_fail = (app->lg.rh == DECU_RH_EXTINGUISHED) || ev->caut_rh_fail;
@@ -462,6 +465,7 @@ decu_app_status_t decu_app_init(decu_app_t *app, const decu_config_t *cfg)
     app->evt_par.tbt_max_k = app->par.ctl.tbt_max_k;
     app->evt_par.tbt_start_max_k = app->par.ctl.tbt_start_max_k;
     app->evt_par.pla_min_rh_deg = app->par.ctl.pla_min_rh_deg;
+    app->evt_par.pla_idle_deg = app->par.ctl.pla_idle_deg;
     decu_fault_init(&app->fault); /* once per process: survives a DECU reset */
     decu_faultsvc_init(&app->faultsvc);
     decu_app_power_on(app);
@@ -611,6 +615,36 @@ static void sync_back(decu_app_t *app)
     }
 }
 
+/* The lockstep wait, in slices of at most DECU_STOP_SLICE_NS with the stop
+ * flag checked before each: the HAL restarts its ppoll after a signal (so the
+ * watchdog's timer signal does not end a wait early), so a SIGTERM/SIGINT
+ * that arrives while the box waits for a SYNC is seen here within one slice,
+ * not after the whole sync timeout (up to 600 s).  HAL_OK when readable,
+ * HAL_E_TIMEOUT after timeout_ns, HAL_E_STATE when app->stop is set, else the
+ * HAL's error. */
+#define DECU_STOP_SLICE_NS   20000000u              /* 20 ms */
+#define DECU_STOP_MAX_SLICES ((600000u / 20u) + 2u) /* --sync-timeout is at most 600 s */
+static hal_status_t wait_bus_or_stop(decu_app_t *app, hal_can_bus_t bus, uint64_t timeout_ns)
+{
+    const uint64_t start = hal_time_mono_ns();
+    hal_status_t st = HAL_E_TIMEOUT;
+    bool more = true;
+    for (uint32_t i = 0u; more && (i < DECU_STOP_MAX_SLICES); i++) {
+        const uint64_t spent = hal_time_mono_ns() - start;
+        if (app->stop != 0) {
+            st = HAL_E_STATE;
+            more = false;
+        } else if ((i > 0u) && (spent >= timeout_ns)) {
+            more = false; /* timed out: st is HAL_E_TIMEOUT */
+        } else {
+            const uint64_t rem = (spent >= timeout_ns) ? 0u : (timeout_ns - spent);
+            st = hal_can_wait(bus, (rem < DECU_STOP_SLICE_NS) ? rem : DECU_STOP_SLICE_NS);
+            more = (st == HAL_E_TIMEOUT);
+        }
+    }
+    return st;
+}
+
 int decu_app_lockstep_frame(decu_app_t *app, uint64_t timeout_ns)
 {
     decu_eio_t *e = &app->eio;
@@ -618,7 +652,10 @@ int decu_app_lockstep_frame(decu_app_t *app, uint64_t timeout_ns)
      * are queued or readable, so a look first would be one more ppoll per
      * frame. */
     if (!e->sync_pending) {
-        const hal_status_t st = hal_can_wait(e->bus, timeout_ns);
+        const hal_status_t st = wait_bus_or_stop(app, e->bus, timeout_ns);
+        if ((st == HAL_E_STATE) && (app->stop != 0)) {
+            return -1; /* stop signal while waiting: decu_app_run leaves its loop */
+        }
         if (st == HAL_E_TIMEOUT) {
             app->last_sync_ns = hal_time_mono_ns();
             sync_lost(app);
