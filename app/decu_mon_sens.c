@@ -670,8 +670,14 @@ static void temps_press(decu_mon_sens_t *s, const decu_mon_sens_params_t *p,
     s->p3_synth = ch[DECU_SIG_P3].latched;
     decu_mon_anchor_t *an = &s->anchor;
     if (s->p3_synth && (ch[DECU_SIG_P3].fail == (uint8_t)DECU_MON_XCHECK)) {
-        /* a drift: the anchor moved with it, so the schedule's P3/P1 */
-        o->p3_pa = o->p1_pa * decu_tab_lookup(&p->cfg->p3_p1, s->n2c_pct);
+        /* away from the P3/P1 line: the anchor moved with it, so the line,
+         * but never above the reading: a P3 below the line may be the
+         * engine (a fouled compressor, a stall), and a P3 above the real
+         * one would let the acceleration limiter give more fuel than the
+         * compressor takes */
+        const float line_pa = o->p1_pa * decu_tab_lookup(&p->cfg->p3_p1, s->n2c_pct);
+        o->p3_pa = (in->press_fresh && (in->p3_pa > 0.0f)) ? decu_minf(line_pa, in->p3_pa)
+                                                            : line_pa;
     } else if (s->p3_synth) {
         o->p3_pa = an->p3_ok ? (o->p1_pa * an->pr31 * expf(MON_K_P3_N2 * (s->n2c_pct - an->p3_n2c)))
                              : ch[DECU_SIG_P3].good;

@@ -322,9 +322,12 @@ static void test_sens_analytic(void **state)
     assert_int_equal(an_run(&x, &drop, DECU_SIG_P3, 700u, true, true), 0);
     assert_false(x.s.sensor_fail);
     /* and the drop without an event is found at the confirmation time (1 s,
-     * after the rate check's count of the step has gone down again) */
+     * after the rate check's count of the step has gone down again); the
+     * laws keep the lower, measured P3 (it may be the engine) */
     n = an_run(&x, &drop, DECU_SIG_P3, 700u, true, false);
     assert_true((n >= 140u) && (n < 160u));
+    assert_true(x.s.p3_synth);
+    assert_float_equal(x.s.out.p3_pa, 0.9e6f, 0.01e6f);
 }
 
 int main(void)
