@@ -160,8 +160,10 @@ static bool loop_in_band(const decu_ctl_params_t *p, uint32_t i, float e)
  * drift that only a standing loop error balances: 3 km Mach 1.2 PLA 40
  * settled N1 +0.6..0.8 %, FN +6..8 % over the steady-state mode on the idle
  * governor.  Here the proportional noise is not accumulated.  The first step
- * after a (re)start (quick start, light-off, each step of the start
- * schedule) continues the last WF: cand_i = WF + ki e dt.
+ * after a quick start or the start schedule places the candidates relative
+ * to each other (I + kp e) and shifts them so that the winner continues the
+ * last WF; in the start schedule every loop continues WF (no proportional
+ * parts: cand_i = WF + ki e dt).
  */
 static void fuel_law(decu_ctl_t *c, const decu_ctl_params_t *p, const decu_meas_t *m,
                      const decu_logic_t *lg, float dt_s)
@@ -188,15 +190,34 @@ static void fuel_law(decu_ctl_t *c, const decu_ctl_params_t *p, const decu_meas_
     float cand[DECU_LOOP_N];
     uint32_t in_mask = 0u;
     for (uint32_t i = 0u; i < (uint32_t)DECU_LOOP_N; i++) {
-        const bool in = loop_in_band(p, i, e[i]);
-        if (in) {
+        if (loop_in_band(p, i, e[i])) {
             in_mask |= (1u << i);
         }
         pp[i] = s * g[i].kp * e[i];
         ki_term[i] = s * g[i].ki * e[i] * dt_s;
-        if (in) {
-            /* the first step: every loop continues WF */
-            cand[i] = (first ? c->wf_kgps : (wf_int + pp[i])) + ki_term[i];
+    }
+    /* The min-selected loops (set point and maximum limiters) share one
+     * integral step, the most urgent of those inside their bands (the
+     * lowest ki e dt): a limiter whose error is the larger but whose
+     * proportional part loses the selection (TBT 200 K over its limit while
+     * N1 is 3 % over its demand) still sets the rate at which fuel comes
+     * down, as the velocity form's selection of increments did. */
+    float ki_min = ki_term[DECU_LOOP_N1C];
+    for (uint32_t i = (uint32_t)DECU_LOOP_N1MAX; i <= (uint32_t)DECU_LOOP_P3; i++) {
+        if (((in_mask & (1u << i)) != 0u) && (ki_term[i] < ki_min)) {
+            ki_min = ki_term[i];
+        }
+    }
+    ki_term[DECU_LOOP_N1C] = ki_min;
+    for (uint32_t i = (uint32_t)DECU_LOOP_N1MAX; i <= (uint32_t)DECU_LOOP_P3; i++) {
+        ki_term[i] = ki_min;
+    }
+    for (uint32_t i = 0u; i < (uint32_t)DECU_LOOP_N; i++) {
+        if ((in_mask & (1u << i)) != 0u) {
+            /* the start: every loop continues WF (no proportional part); the
+             * first step after a (re)start: the candidates relative to each
+             * other, shifted below so that the winner continues WF */
+            cand[i] = (start ? c->wf_kgps : ((first ? 0.0f : wf_int) + pp[i])) + ki_term[i];
         } else {
             /* max-selected idle governor: below any candidate, even a negative one */
             cand[i] =
@@ -228,9 +249,10 @@ static void fuel_law(decu_ctl_t *c, const decu_ctl_params_t *p, const decu_meas_
     }
     const uint32_t j = decu_ctl_select_loop(cand);
     const bool entered = ((in_mask & ~c->in_mask) & (1u << j)) != 0u;
-    if (!first && !start && entered && (j != c->sel_loop)) {
-        /* the entrant continues WF: shift the shared integrator (every
-         * candidate by the same amount, so the selection stands) */
+    if (!start && (first || (entered && (j != c->sel_loop)))) {
+        /* the entrant (or the first step's winner) continues WF: shift the
+         * shared integrator (every candidate by the same amount, so the
+         * selection stands) */
         const float shift = (c->wf_kgps + ki_term[j]) - cand[j];
         for (uint32_t i = 0u; i < (uint32_t)DECU_LOOP_N; i++) {
             if ((in_mask & (1u << i)) != 0u) {

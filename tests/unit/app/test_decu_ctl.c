@@ -563,6 +563,49 @@ static void test_band_entry_continues_wf(void **state)
     assert_true(c.wf_kgps < wf0);
 }
 
+/* The min-selected loops share the most urgent integral step: TBT 100 K
+ * over its limit while N1 is 3 % over its demand (the N1c loop's
+ * proportional part wins the selection): fuel comes down at the TBT loop's
+ * integral rate (0.006 kg/s per K s), not the N1c loop's (0.08 per % s). */
+static void test_most_urgent_integral_rate(void **state)
+{
+    (void)state;
+    decu_test_params(&g_p);
+    decu_meas_t m;
+    decu_test_meas(&m, &g_p, 103.0f, 94.0f);
+    m.p3_pa.v = 2.0e6f;
+    m.tbt_k.v = 1500.0f;
+    const decu_ctl_t c = run_fixed(&m, 75.0f, 1.2f, 36u); /* floor 0.6, accel limit 1.3 kg/s */
+    assert_int_equal(c.d.limiter, DECU_LIM_NONE);         /* the candidate that won */
+    assert_float_equal(c.wf_kgps, 1.2f - (0.006f * 100.0f * 36.0f * DT), 1e-4);
+}
+
+/* Quick start on a limiter (N1 at its 103 % limit, N1c 2.5 % short of its
+ * demand on a hot inlet): the frames after the first go on without a bump
+ * (the first step's winner is the N1 limiter, whose candidate the others
+ * are placed against; a tie resolved to the N1c loop put its proportional
+ * part in the integrator: -0.37 kg/s at 3 km Mach 1.0 max reheat). */
+static void test_quickstart_on_a_limiter_no_bump(void **state)
+{
+    (void)state;
+    decu_test_params(&g_p);
+    decu_meas_t m;
+    decu_test_meas(&m, &g_p, 103.0f, 97.0f);
+    m.n1c_pct = 97.5f;
+    m.p3_pa.v = 3.0e6f;
+    decu_ctl_t c;
+    decu_logic_t lg;
+    const decu_quickstart_t qs = {true, DECU_QS_RUNNING, false, 1.50f, 0.40f, 0.875f, 0.0f};
+    decu_ctl_quickstart(&c, &g_p.ctl, &qs);
+    decu_logic_quickstart(&lg, &qs);
+    lg.idle_n2_pct = 62.0f;
+    for (uint32_t i = 0u; i < 5u; i++) {
+        decu_ctl_step(&c, &g_p.ctl, &m, &lg, 75.0f, DT);
+        assert_int_equal(c.d.limiter, DECU_LIM_N1);
+        assert_float_equal(c.d.wf_dem_kgps, 1.50f, 1e-3);
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -571,12 +614,14 @@ int main(void)
         cmocka_unit_test(test_each_limiter_in_the_law),
         cmocka_unit_test(test_tbt_reversion),
         cmocka_unit_test(test_band_entry_continues_wf),
+        cmocka_unit_test(test_most_urgent_integral_rate),
         cmocka_unit_test(test_start_schedule),
         cmocka_unit_test(test_vigv),
         cmocka_unit_test(test_nozzle_holds_pressure_ratio),
         cmocka_unit_test(test_reheat_fuel_and_staging),
         cmocka_unit_test(test_reheat_light_far_and_nozzle_follow),
         cmocka_unit_test(test_quickstart_no_bump),
+        cmocka_unit_test(test_quickstart_on_a_limiter_no_bump),
         cmocka_unit_test(test_closed_loop_toy_spool),
         cmocka_unit_test(test_two_loops_in_band_settle_on_the_set_point),
     };
