@@ -625,7 +625,10 @@ static hal_status_t wait_bus_or_stop(decu_app_t *app, hal_can_bus_t bus, uint64_
             more = false; /* timed out: st is HAL_E_TIMEOUT */
         } else {
             const uint64_t rem = (spent >= timeout_ns) ? 0u : (timeout_ns - spent);
-            st = hal_can_wait(bus, (rem < DECU_STOP_SLICE_NS) ? rem : DECU_STOP_SLICE_NS);
+            const uint64_t slice = (rem < DECU_STOP_SLICE_NS) ? rem : DECU_STOP_SLICE_NS;
+            /* the aircraft bus is looked at in the same system call */
+            st = app->acft.open ? hal_can_wait_with(bus, &app->acft.bus, 1u, slice)
+                                : hal_can_wait(bus, slice);
             more = (st == HAL_E_TIMEOUT);
         }
     }
@@ -637,7 +640,9 @@ int decu_app_lockstep_frame(decu_app_t *app, uint64_t timeout_ns)
     decu_eio_t *e = &app->eio;
     /* No drain before the wait: hal_can_wait returns at once when frames
      * are queued or readable, so a look first would be one more ppoll per
-     * frame. */
+     * frame.  The aircraft bus is looked at in the same system call (the
+     * rig sends it before SIM_SYNC): its receive task then knows what is
+     * there without a look of its own. */
     if (!e->sync_pending) {
         const hal_status_t st = wait_bus_or_stop(app, e->bus, timeout_ns);
         if ((st == HAL_E_STATE) && (app->stop != 0)) {
