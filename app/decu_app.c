@@ -611,8 +611,30 @@ static void sync_back(decu_app_t *app)
  * HAL's error. */
 #define DECU_STOP_SLICE_NS   20000000u              /* 20 ms */
 #define DECU_STOP_MAX_SLICES ((600000u / 20u) + 2u) /* --sync-timeout is at most 600 s */
+/* True when the rig sends this box an aircraft-bus message in FRAME (DBC
+ * rate and phase).  Then the box waits for SIM_SYNC on the engine bus alone
+ * and its aircraft receive task looks: those frames arrive just before the
+ * SYNC, and in the wait they would wake the box once more (measured: 0.3 to
+ * 0.6 more sleeps per frame).  In the other frames the aircraft bus is
+ * looked at in the wait's own system call (hal_can_wait_with): the task then
+ * knows it is empty without a look of its own. */
+static bool acft_rx_due(const decu_app_t *app, uint32_t frame)
+{
+    const bool e1 = app->acft.engine_id == 1u;
+    const pssm_can_msg_info_t *m = e1 ? pssm_can_aircraft_decu1_msgs : pssm_can_aircraft_decu2_msgs;
+    const uint32_t n = e1 ? PSSM_CAN_AIRCRAFT_DECU1_MSG_COUNT : PSSM_CAN_AIRCRAFT_DECU2_MSG_COUNT;
+    bool due = false;
+    for (uint32_t i = 0u; (i < n) && !due; i++) {
+        due = (m[i].dir == (uint8_t)PSSM_CAN_DIR_RX) && pssm_can_msg_due(&m[i], frame);
+    }
+    return due;
+}
+
 static hal_status_t wait_bus_or_stop(decu_app_t *app, hal_can_bus_t bus, uint64_t timeout_ns)
 {
+    /* before the first SYNC the next frame is unknown: the plain wait */
+    const bool with_acft =
+        app->acft.open && app->eio.have_sync && !acft_rx_due(app, app->eio.sync_frame + 1u);
     const uint64_t start = hal_time_mono_ns();
     hal_status_t st = HAL_E_TIMEOUT;
     bool more = true;
@@ -626,9 +648,8 @@ static hal_status_t wait_bus_or_stop(decu_app_t *app, hal_can_bus_t bus, uint64_
         } else {
             const uint64_t rem = (spent >= timeout_ns) ? 0u : (timeout_ns - spent);
             const uint64_t slice = (rem < DECU_STOP_SLICE_NS) ? rem : DECU_STOP_SLICE_NS;
-            /* the aircraft bus is looked at in the same system call */
-            st = app->acft.open ? hal_can_wait_with(bus, &app->acft.bus, 1u, slice)
-                                : hal_can_wait(bus, slice);
+            st = with_acft ? hal_can_wait_with(bus, &app->acft.bus, 1u, slice)
+                           : hal_can_wait(bus, slice);
             more = (st == HAL_E_TIMEOUT);
         }
     }
@@ -640,9 +661,7 @@ int decu_app_lockstep_frame(decu_app_t *app, uint64_t timeout_ns)
     decu_eio_t *e = &app->eio;
     /* No drain before the wait: hal_can_wait returns at once when frames
      * are queued or readable, so a look first would be one more ppoll per
-     * frame.  The aircraft bus is looked at in the same system call (the
-     * rig sends it before SIM_SYNC): its receive task then knows what is
-     * there without a look of its own. */
+     * frame. */
     if (!e->sync_pending) {
         const hal_status_t st = wait_bus_or_stop(app, e->bus, timeout_ns);
         if ((st == HAL_E_STATE) && (app->stop != 0)) {

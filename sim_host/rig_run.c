@@ -195,17 +195,16 @@ static int wait_for_decus(rig_t *rig)
 static void wait_acks(rig_t *rig, uint64_t k)
 {
     const uint64_t t_sync = hal_time_mono_ns();
-    /* Every bus is looked at in each wait (one ppoll): the other engine
-     * buses (an ACK there is then known) and the aircraft bus (the DECUs'
-     * words, sent before their ACKs: task_apply reads them without a look
-     * of its own). */
-    rig_bus_t *buses[RIG_MAX_ENGINES + 1];
+    /* The other engine buses are looked at in each wait (one ppoll): an ACK
+     * there is then known without a look of its own.  Not the aircraft bus:
+     * each DECU sends its words there just before its ACK, so a wait that
+     * included it would often wake for them and sleep again (measured:
+     * more sleeps per frame for the same system calls); task_apply looks
+     * at it once. */
+    rig_bus_t *buses[RIG_MAX_ENGINES];
     int n_bus = 0;
     for (int i = 0; i < rig->n_eng; i++) {
         buses[n_bus++] = &rig->eng[i].eio.bus;
-    }
-    if (rig->have_acft) {
-        buses[n_bus++] = &rig->acft.bus;
     }
     for (int i = 0; i < rig->n_eng && !rig->failed; i++) {
         rig_engine_t *e = &rig->eng[i];

@@ -96,6 +96,9 @@ ir_acft=$(per task_acft_tx)
 ir_tasks=$(per hal_frame_run_frame)
 ir_wait=$(( ir_frame - ${ir_tasks:-0} ))
 ir_log=$(per rig_canlog_write)
+ir_logfmt=$(per rig_canlog_catch_up)
+ir_trline=$(per rig_trace_line)
+ir_pre=$(( ${ir_tasks:-0} - ${ir_trace:-0} ))
 ir_sens=$(per mdl_sens_step)
 ir_act=$(( $(per mdl_mfmu_step) + $(per mdl_abfcu_step) + $(per mdl_vacu_step) + $(per mdl_nacu_step) ))
 ir_sub=$(( $(per mdl_oil_step) + $(per mdl_hyd_step) + $(per mdl_vib_step) ))
@@ -110,9 +113,9 @@ with the aircraft bus.
 | --- | --- |
 | closed-loop speed, lockstep | $xrt |
 | rig tasks per minor frame (mean, both engines) | $(echo "$cost" | sed -n 's/^rig tasks mean \([0-9.]*\) us max \([0-9.]*\) us.*/\1 us (max \2 us)/p') |
-| of which bus I/O (apply + eio_tx + acft_tx + sync: drain, build, E2E, send, log) | $busio us |
+| of which bus I/O (apply + eio_tx + acft_tx + sync: drain, build, E2E, send, queue for the log) | $busio us |
 | of which plant (actuators, engine on even frames, sensors; two engines) | $(task plant) us |
-| of which trace | $(task trace) us |
+| of which trace task (trace lines and CAN log lines, after SIM_SYNC) | $(task trace) us |
 | wait for both ACKs (bus latency + DECU frame) | mean $wait_mean us, max $wait_max us |
 | DECU 1 frame execution (its own report) | mean ${dexec:-?} us |
 | per minor frame: CPU and sleeps (voluntary context switches), rig; DECU 1; DECU 2 (GNU time, another run) | ${ru_row%; } |
@@ -133,9 +136,12 @@ $CG_FRAMES frames, both engines running; inclusive per minor frame):
 | DECU outputs in (apply) | $ir_apply |
 | aircraft bus out (acft_tx) | $ir_acft |
 | SIM_SYNC out (sync) | $ir_sync |
-| trace | $ir_trace |
-| CAN log (rig_canlog_write, inside the bus parts) | $ir_log |
+| trace task, after SIM_SYNC (while the DECUs compute) | $ir_trace |
+| of which the trace lines (rig_trace_line) | $ir_trline |
+| of which the CAN log's lines (rig_canlog_catch_up: formatting what the frame queued) | $ir_logfmt |
+| CAN log: queueing the frames (rig_canlog_write, inside the bus parts) | $ir_log |
 | all tasks (hal_frame_run_frame) | $ir_tasks |
+| of which before SIM_SYNC (all tasks but the trace task: the rig's part of the lockstep chain) | $ir_pre |
 | the rest of the loop: waiting for the ACKs (receive, dispatch), progress | $ir_wait |
 
 The plant step allocates nothing after init (\`test_rig_plant\`:
