@@ -620,9 +620,12 @@ static void sync_back(decu_app_t *app)
  * knows it is empty without a look of its own. */
 static bool acft_rx_due(const decu_app_t *app, uint32_t frame)
 {
-    const bool e1 = app->acft.engine_id == 1u;
-    const pssm_can_msg_info_t *m = e1 ? pssm_can_aircraft_decu1_msgs : pssm_can_aircraft_decu2_msgs;
-    const uint32_t n = e1 ? PSSM_CAN_AIRCRAFT_DECU1_MSG_COUNT : PSSM_CAN_AIRCRAFT_DECU2_MSG_COUNT;
+    const pssm_can_msg_info_t *m = pssm_can_aircraft_decu2_msgs;
+    uint32_t n = PSSM_CAN_AIRCRAFT_DECU2_MSG_COUNT;
+    if (app->acft.engine_id == 1u) {
+        m = pssm_can_aircraft_decu1_msgs;
+        n = PSSM_CAN_AIRCRAFT_DECU1_MSG_COUNT;
+    }
     bool due = false;
     for (uint32_t i = 0u; (i < n) && !due; i++) {
         due = (m[i].dir == (uint8_t)PSSM_CAN_DIR_RX) && pssm_can_msg_due(&m[i], frame);
