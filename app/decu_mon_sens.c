@@ -676,8 +676,8 @@ static void temps_press(decu_mon_sens_t *s, const decu_mon_sens_params_t *p,
          * one would let the acceleration limiter give more fuel than the
          * compressor takes */
         const float line_pa = o->p1_pa * decu_tab_lookup(&p->cfg->p3_p1, s->n2c_pct);
-        o->p3_pa = (in->press_fresh && (in->p3_pa > 0.0f)) ? decu_minf(line_pa, in->p3_pa)
-                                                            : line_pa;
+        o->p3_pa =
+            (in->press_fresh && (in->p3_pa > 0.0f)) ? decu_minf(line_pa, in->p3_pa) : line_pa;
     } else if (s->p3_synth) {
         o->p3_pa = an->p3_ok ? (o->p1_pa * an->pr31 * expf(MON_K_P3_N2 * (s->n2c_pct - an->p3_n2c)))
                              : ch[DECU_SIG_P3].good;
