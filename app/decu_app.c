@@ -42,6 +42,8 @@ static void mon_comms(decu_app_t *app, uint32_t k)
                   : pssm_can_aircraft_decu2_status(&app->acft.port2,
                                                    PSSM_CAN_AIRCRAFT_DECU2_ROW_ACFT_ENG_CMD_E2);
     }
+    decu_mon_comms_acft_bus_off(&app->comms, app->acft.bus_off, app->acft.bus_offs,
+                                app->acft.recoveries, &app->fault, k, &app->ff);
     decu_mon_comms_step(&app->comms, eng, PSSM_CAN_ENGINE_IO_DECU_MSG_COUNT,
                         PSSM_CAN_ENGINE_IO_DECU_ROW_ENG_SPEEDS, cmd, app->clock, &app->fault, k,
                         &app->ff);
@@ -49,7 +51,7 @@ static void mon_comms(decu_app_t *app, uint32_t k)
         app->cmd.pla_deg = decu_minf(app->cmd.pla_deg, app->par.ctl.pla_max_dry_deg);
         app->cmd.reheat_enable = false;
     }
-    if (app->eio.open && ((app->clock % 70u) == 0u)) {
+    if (app->eio.open && ((app->clock % app->comms.cfg.bus_off_check_frames) == 0u)) {
         hal_can_counters_t c;
         hal_can_state_t st = HAL_CAN_STATE_STOPPED;
         (void)memset(&c, 0, sizeof c);
@@ -71,6 +73,9 @@ static void task_eio_in(void *ctx, uint64_t k)
     }
     /* lockstep: the frame source drained exactly the frames up to SYNC(k) */
     decu_eio_inputs(&app->eio, app->clock);
+    /* the instructor's aircraft-bus controller fault (SIM_CONTROL) */
+    app->acft.ctrl_fault = app->eio.malf_acft_bus_off;
+    app->acft.recovery_frames = app->mon_comms_cfg.acft_bus_off_recovery_frames;
     decu_acft_receive(&app->acft, app->clock);
     const decu_acft_inputs_t *a = &app->acft.in;
     app->cmd.pla_deg = a->pla_deg;
@@ -103,6 +108,12 @@ static void task_mon_sens(void *ctx, uint64_t k)
     decu_fault_tick(&app->fault, (uint32_t)(((uint64_t)app->clock * 1000u) / 140u));
     const decu_acft_inputs_t *a = &app->acft.in;
     const decu_mon_air_t air = {a->air_data_valid, a->tt_k, a->alt_m, a->mach};
+    /* the analytic P3 check needs the engine running and no engine event
+     * (the states of the frame before) */
+    const decu_mon_evt_t *ev = &app->evt;
+    app->sens.an.engine_running = (app->lg.eng == DECU_ENG_RUNNING) && !app->eio.plant_steady;
+    app->sens.an.engine_event = (ev->surge != DECU_SURGE_NONE) || ev->warn_surge ||
+                                ev->warn_flameout || ev->fuel_cut || (ev->wf_factor < 1.0f);
     decu_mon_sens_step(&app->sens, &app->mon_par, &app->eio.in, &air, &app->fault, (uint32_t)k,
                        &app->ff);
 }
@@ -391,7 +402,7 @@ void decu_app_power_on(decu_app_t *app)
     decu_mon_sens_init(&app->sens, &app->mon_par);
     decu_mon_evt_init(&app->evt);
     decu_mon_act_init(&app->act);
-    decu_mon_comms_init(&app->comms);
+    decu_mon_comms_init(&app->comms, &app->mon_comms_cfg);
     decu_mon_prot_init(&app->prot);
     decu_logic_init(&app->lg);
     decu_ctl_init(&app->ctl, &app->par.ctl);
@@ -413,7 +424,8 @@ decu_app_status_t decu_app_init(decu_app_t *app, const decu_config_t *cfg)
         decu_log(DECU_LOG_ERROR, "configuration: engine bus name and engine id 1|2 are required");
         return DECU_APP_E_CONFIG;
     }
-    if (!decu_params_load(&app->par)) {
+    if (!decu_params_load(&app->par) || !decu_mon_cfg_load(&app->mon_cfg) ||
+        !decu_mon_comms_cfg_load(&app->mon_comms_cfg)) {
         decu_log(DECU_LOG_ERROR, "schedule tables of engine '%s' unusable",
                  decu_params_engine_name());
         return DECU_APP_E_PARAMS;
@@ -447,6 +459,7 @@ decu_app_status_t decu_app_init(decu_app_t *app, const decu_config_t *cfg)
     app->mon_par.spd_tol_pct = app->par.ip.spd_tol_pct;
     app->mon_par.tbt_tol_k = app->par.ip.tbt_tol_k;
     app->mon_par.noz_pr = app->par.ctl.noz_pr;
+    app->mon_par.cfg = &app->mon_cfg;
     app->evt_par.n1_max_pct = app->par.ctl.n1_max_pct;
     app->evt_par.n2_max_pct = app->par.ctl.n2_max_pct;
     app->evt_par.tbt_max_k = app->par.ctl.tbt_max_k;
@@ -611,8 +624,33 @@ static void sync_back(decu_app_t *app)
  * HAL's error. */
 #define DECU_STOP_SLICE_NS   20000000u              /* 20 ms */
 #define DECU_STOP_MAX_SLICES ((600000u / 20u) + 2u) /* --sync-timeout is at most 600 s */
+/* True when the rig sends this box an aircraft-bus message in FRAME (DBC
+ * rate and phase).  Then the box waits for SIM_SYNC on the engine bus alone
+ * and its aircraft receive task looks: those frames arrive just before the
+ * SYNC, and in the wait they would wake the box once more (measured: 0.3 to
+ * 0.6 more sleeps per frame).  In the other frames the aircraft bus is
+ * looked at in the wait's own system call (hal_can_wait_with): the task then
+ * knows it is empty without a look of its own. */
+static bool acft_rx_due(const decu_app_t *app, uint32_t frame)
+{
+    const pssm_can_msg_info_t *m = pssm_can_aircraft_decu2_msgs;
+    uint32_t n = PSSM_CAN_AIRCRAFT_DECU2_MSG_COUNT;
+    if (app->acft.engine_id == 1u) {
+        m = pssm_can_aircraft_decu1_msgs;
+        n = PSSM_CAN_AIRCRAFT_DECU1_MSG_COUNT;
+    }
+    bool due = false;
+    for (uint32_t i = 0u; (i < n) && !due; i++) {
+        due = (m[i].dir == (uint8_t)PSSM_CAN_DIR_RX) && pssm_can_msg_due(&m[i], frame);
+    }
+    return due;
+}
+
 static hal_status_t wait_bus_or_stop(decu_app_t *app, hal_can_bus_t bus, uint64_t timeout_ns)
 {
+    /* before the first SYNC the next frame is unknown: the plain wait */
+    const bool with_acft =
+        app->acft.open && app->eio.have_sync && !acft_rx_due(app, app->eio.sync_frame + 1u);
     const uint64_t start = hal_time_mono_ns();
     hal_status_t st = HAL_E_TIMEOUT;
     bool more = true;
@@ -626,9 +664,8 @@ static hal_status_t wait_bus_or_stop(decu_app_t *app, hal_can_bus_t bus, uint64_
         } else {
             const uint64_t rem = (spent >= timeout_ns) ? 0u : (timeout_ns - spent);
             const uint64_t slice = (rem < DECU_STOP_SLICE_NS) ? rem : DECU_STOP_SLICE_NS;
-            /* the aircraft bus is looked at in the same system call */
-            st = app->acft.open ? hal_can_wait_with(bus, &app->acft.bus, 1u, slice)
-                                : hal_can_wait(bus, slice);
+            st = with_acft ? hal_can_wait_with(bus, &app->acft.bus, 1u, slice)
+                           : hal_can_wait(bus, slice);
             more = (st == HAL_E_TIMEOUT);
         }
     }
@@ -640,9 +677,7 @@ int decu_app_lockstep_frame(decu_app_t *app, uint64_t timeout_ns)
     decu_eio_t *e = &app->eio;
     /* No drain before the wait: hal_can_wait returns at once when frames
      * are queued or readable, so a look first would be one more ppoll per
-     * frame.  The aircraft bus is looked at in the same system call (the
-     * rig sends it before SIM_SYNC): its receive task then knows what is
-     * there without a look of its own. */
+     * frame. */
     if (!e->sync_pending) {
         const hal_status_t st = wait_bus_or_stop(app, e->bus, timeout_ns);
         if ((st == HAL_E_STATE) && (app->stop != 0)) {
@@ -846,6 +881,25 @@ void decu_app_report(const decu_app_t *app)
              app->evt.buzzes, app->evt.extinctions, app->comms.eng_losses, app->comms.e2e_faults,
              app->comms.acft_losses, app->comms.bus_offs, app->fault.total,
              decu_fault_count(&app->fault), app->fault.overwritten, app->fault.clears);
+    decu_log(DECU_LOG_INFO,
+             "  aircraft bus: bus-offs %u recoveries %u outages %u; frames discarded while "
+             "bus-off %llu, not sent %llu",
+             app->acft.bus_offs, app->acft.recoveries, app->comms.acft_off_outages,
+             (unsigned long long)app->acft.rx_dropped_off,
+             (unsigned long long)app->acft.tx_skipped_off);
+    const decu_mon_an_stats_t *an = &app->sens.an.st;
+    if (an->t1_k[1] >= an->t1_k[0]) {
+        decu_log(
+            DECU_LOG_INFO,
+            "  analytic checks (min..max while armed): T1 - lagged FCS Tt %.2f..%.2f K; "
+            "P1 / air-data P1 band - 1 %.2f..%.2f %%; P3 / P1 x P3/P1(N2c) - 1 %.2f..%.2f "
+            "%%; longest beyond the tolerance T1 %u P1 %u P3 %u frames (ending frames %u "
+            "%u %u)",
+            (double)an->t1_k[0], (double)an->t1_k[1], 100.0 * (double)an->p1[0],
+            100.0 * (double)an->p1[1], (an->p3[1] >= an->p3[0]) ? 100.0 * (double)an->p3[0] : 0.0,
+            (an->p3[1] >= an->p3[0]) ? 100.0 * (double)an->p3[1] : 0.0, an->run_max[0],
+            an->run_max[1], an->run_max[2], an->run_frame[0], an->run_frame[1], an->run_frame[2]);
+    }
     report_timing("frame", &ex->frame_time);
     for (uint32_t i = 0u; i < ex->n_tasks; i++) {
         report_timing(ex->tasks[i].name, &ex->task_time[i]);
