@@ -333,7 +333,8 @@ static void reheat_law(decu_ctl_t *c, const decu_ctl_params_t *p, const decu_mea
         target = decu_clampf(full, light, p->z0_max_kgps);
         break;
     case DECU_RH_STAGING:
-        target = decu_clampf(full, light, p->z0_max_kgps + p->z1_max_kgps);
+        target =
+            decu_clampf(full, light, decu_minf(p->z0_max_kgps + p->z1_max_kgps, p->wfr_max_kgps));
         break;
     case DECU_RH_OFF:
     case DECU_RH_ARMED:

@@ -138,6 +138,7 @@ typedef struct {
     float rh_noz_err_hi_frac;
     float z0_max_kgps;
     float z1_max_kgps;
+    float wfr_max_kgps; /* reheat fuel capacity (schedules.limits, shared) */
 } decu_ctl_params_t;
 
 typedef struct {

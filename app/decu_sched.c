@@ -79,7 +79,8 @@ static void load_ctl(decu_ctl_params_t *c)
     c->wf_lightoff_kgps = decu_sched_decu_start_wf_lightoff_kgps;
     c->start_ramp_kgps2 = decu_sched_decu_start_ramp_kgps_per_s;
     c->wf_min_kgps = decu_sched_decu_ctl_wf_min_kgps;
-    c->wf_max_kgps = decu_sched_decu_ctl_wf_max_kgps;
+    c->wf_max_kgps = decu_sched_schedules_limits_wf_max_kgps;
+    c->wfr_max_kgps = decu_sched_schedules_limits_wfr_max_kgps;
     c->vigv_deg = tab(decu_sched_schedules_vigv_n1c_pct, decu_sched_schedules_vigv_vigv_deg,
                       DECU_SCHED_SCHEDULES_VIGV_N1C_PCT_LEN);
     /* VACU linkage: deg closed = a - b * frac from the two-point calibration */
@@ -264,6 +265,12 @@ bool decu_params_load(decu_params_t *p)
           1.0f) &&
          (decu_sched_decu_act_vigv_pos_frac[0] == 0.0f) &&
          (decu_sched_decu_act_vigv_pos_frac[DECU_SCHED_DECU_ACT_VIGV_POS_FRAC_LEN - 1u] == 1.0f);
+    /* the shared fuel capacity maxima are what the calibrations deliver at
+     * full stroke (both from the actuators' defaults: one number each) */
+    ok = ok && (c->wf_max_kgps > 0.0f) &&
+         (c->wf_max_kgps <=
+          decu_sched_decu_act_mmv_wf_kgps[DECU_SCHED_DECU_ACT_MMV_WF_KGPS_LEN - 1u]) &&
+         (c->wfr_max_kgps > 0.0f) && (c->wfr_max_kgps <= (c->z0_max_kgps + c->z1_max_kgps));
     ok = ok && emu_ok(&p->emu);
     return ok && (p->ip.n1_ref_rpm > 0.0f) && (p->ip.n2_ref_rpm > 0.0f) &&
            (c->vigv_deg_per_frac > 0.0f) && (p->ind.a8_span_m2 > 0.0f);

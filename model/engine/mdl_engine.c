@@ -597,6 +597,8 @@ static double lim_value_of(const mdl_engine_t *e, mdl_limiter_t l, double n2_idl
         return s->tbt_max_k;
     case MDL_LIM_P3:
         return s->p3_max_pa;
+    case MDL_LIM_WFMAX:
+        return s->wf_max_kgps;
     case MDL_LIM_IDLE:
         return n2_idle;
     case MDL_LIM_WFP3MIN:
@@ -684,21 +686,25 @@ static int solve_pla(mdl_engine_t *e, double *x, mdl_solve_status_t *st, mdl_eng
             e->cfg_a8_sign = sign_of(r_free);
             record_sign = false;
         }
-        double ex[8] = {0};
+        double ex[MDL_LIM_WFMAX + 1] = {0};
         ex[MDL_LIM_N1MAX] = out->n1_pct / s->n1_max_pct - 1.0;
         ex[MDL_LIM_N2MAX] = out->n2_pct / s->n2_max_pct - 1.0;
         ex[MDL_LIM_TBT] = s->tbt_max_k > 0 ? out->tbt_k / s->tbt_max_k - 1.0 : -1.0;
         ex[MDL_LIM_P3] = s->p3_max_pa > 0 ? out->p3_pa / s->p3_max_pa - 1.0 : -1.0;
+        ex[MDL_LIM_WFMAX] = s->wf_max_kgps > 0 ? out->wf_kgps / s->wf_max_kgps - 1.0 : -1.0;
         int worst = 0;
         double wv = tol;
-        for (int k = MDL_LIM_N1MAX; k <= MDL_LIM_P3; ++k) {
-            if (ex[k] > wv) {
-                wv = ex[k];
-                worst = k;
+        static const mdl_limiter_t maxes[] = {MDL_LIM_N1MAX, MDL_LIM_N2MAX, MDL_LIM_TBT, MDL_LIM_P3,
+                                              MDL_LIM_WFMAX};
+        for (size_t q = 0; q < sizeof maxes / sizeof maxes[0]; ++q) {
+            if (ex[maxes[q]] > wv) {
+                wv = ex[maxes[q]];
+                worst = maxes[q];
             }
         }
         bool changed = true;
-        bool is_max = e->lim_target >= MDL_LIM_N1MAX && e->lim_target <= MDL_LIM_P3;
+        bool is_max = (e->lim_target >= MDL_LIM_N1MAX && e->lim_target <= MDL_LIM_P3) ||
+                      e->lim_target == MDL_LIM_WFMAX;
         bool is_floor = e->lim_target == MDL_LIM_IDLE || e->lim_target == MDL_LIM_WFP3MIN;
         if (worst != 0) {
             e->lim_target = (mdl_limiter_t)worst; /* lowest fuel wins */
@@ -1069,10 +1075,10 @@ static uint64_t guess_fingerprint(const mdl_engine_t *e)
     fnv_d(&h, e->size.wfr_max_des_kgps);
     fnv_d(&h, e->data.pw_offtake_des_w);
     const mdl_sched_t *s = &e->data.sched;
-    const double sc[] = {s->pla_idle_deg,   s->pla_max_dry_deg, s->pla_min_rh_deg,
-                         s->pla_max_rh_deg, s->n1_max_pct,      s->n2_max_pct,
-                         s->tbt_max_k,      s->p3_max_pa,       s->n2_idle_min_pct,
-                         s->a8_min_m2,      s->a8_max_m2,       s->wfr_per_pjp};
+    const double sc[] = {
+        s->pla_idle_deg, s->pla_max_dry_deg, s->pla_min_rh_deg, s->pla_max_rh_deg,  s->n1_max_pct,
+        s->n2_max_pct,   s->tbt_max_k,       s->p3_max_pa,      s->n2_idle_min_pct, s->a8_min_m2,
+        s->a8_max_m2,    s->wfr_per_pjp,     s->wf_max_kgps,    s->wfr_max_kgps};
     for (size_t i = 0; i < sizeof sc / sizeof sc[0]; ++i) {
         fnv_d(&h, sc[i]);
     }

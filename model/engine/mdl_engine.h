@@ -68,6 +68,8 @@ typedef struct {
     double pla_idle_deg, pla_max_dry_deg, pla_min_rh_deg, pla_max_rh_deg;
     mdl_tab1_t n1c_dem_pct; /* PLA deg -> corrected N1 demand, % (dry range) */
     double n1_max_pct, n2_max_pct, tbt_max_k, p3_max_pa;
+    double wf_max_kgps;     /* main fuel capacity: metering valve full stroke at its set drop */
+    double wfr_max_kgps;    /* reheat fuel capacity: the ABFCU zones together */
     double n2_idle_min_pct; /* idle floor: N2 mechanical % */
     mdl_tab1_t idle_n2_pct; /* flight Mach -> idle N2 floor, % (ground and flight idle) */
     mdl_tab1_t vigv_deg;    /* corrected N1 % -> VIGV angle (deg, + closed) */
@@ -194,7 +196,8 @@ typedef enum {
     MDL_LIM_TBT,
     MDL_LIM_P3,
     MDL_LIM_IDLE,
-    MDL_LIM_WFP3MIN /* lean floor: minimum WF/P3 */
+    MDL_LIM_WFP3MIN, /* lean floor: minimum WF/P3 */
+    MDL_LIM_WFMAX    /* main fuel at the metering valve's capacity */
 } mdl_limiter_t;
 
 typedef struct {

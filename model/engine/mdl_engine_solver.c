@@ -517,7 +517,9 @@ static double rh_fuel(const mdl_engine_t *e, const mdl_station_t *in)
     if (e->in.mode == MDL_MODE_HANDLES) {
         return e->in.wfr_kgps > 0.0 ? e->in.wfr_kgps : 0.0;
     }
-    return e->wfr_per_pjp_pa * in->pt_pa; /* reheat law on the jet-pipe pressure */
+    /* reheat law on the jet-pipe pressure, up to the zones' capacity */
+    const double wfr = e->wfr_per_pjp_pa * in->pt_pa, cap = e->data.sched.wfr_max_kgps;
+    return (cap > 0.0 && wfr > cap) ? cap : wfr;
 }
 
 static void blk_rh(mdl_engine_t *e, const double *x, double *r, mdl_engine_out_t *o)
@@ -592,6 +594,9 @@ static void blk_ctl(mdl_engine_t *e, const double *x, double *r, mdl_engine_out_
         break;
     case MDL_LIM_P3:
         r[R_CTL_WF] = (x[XST(T_3, 2)] - e->lim_value) / e->size.st_des[MDL_ST_3].pt_pa;
+        break;
+    case MDL_LIM_WFMAX: /* the metering valve at its capacity */
+        r[R_CTL_WF] = (x[X_WF] - e->lim_value) / e->size.wf_des_kgps;
         break;
     case MDL_LIM_N1DEM:
     case MDL_LIM_NONE:

@@ -50,6 +50,8 @@ static const char *lim_name(mdl_limiter_t l)
         return "idle_n2_min";
     case MDL_LIM_WFP3MIN:
         return "wfp3_min";
+    case MDL_LIM_WFMAX:
+        return "wf_max";
     case MDL_LIM_NONE:
     default:
         return "open_loop";

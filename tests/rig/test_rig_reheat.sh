@@ -4,11 +4,10 @@
 # 0.9, 6 km M0.6, 11 km M0.9, 3 km M1.2; engine 1 slams idle -> max reheat, engine
 # 2 max dry -> max reheat, at 2 s; 92 s each).
 # Checks per engine: reheat lights within 8 s of the slam, once, never goes out,
-# FN steady (last 5 s within 0.2 % of the 5 s before); at 6 km M0.6 and 11 km M0.9 N1, N2, FN
-# within 0.5 % of the steady-state mode at PLA 110.  At SL M0.6/M0.9 and 3 km
-# M1.2 the steady-state comparison is printed, not asserted: there the steady-state
-# mode's max reheat needs more main and reheat fuel than the MFMU and ABFCU
-# deliver (docs/decu.md "Not yet").
+# FN steady (last 5 s within 0.2 % of the 5 s before); N1, N2, FN within 0.5 % of the
+# steady-state mode at PLA 110 at every flight condition (at SL M0.6/M0.9 and 3 km M1.2
+# the reheat fuel is at the ABFCU zones' capacity, schedules.limits.wfr_max_kgps, which
+# the DECU and the steady-state mode both honour: docs/decu.md).
 set -u
 ROOT=${PSSM_ROOT:-$(cd "$(dirname "$0")/../.." && pwd)}
 BUILD=${PSSM_BUILD:-$ROOT/build}
@@ -45,8 +44,7 @@ for eng in ej200_class f404_class; do
         fi
         if [ "$rc" -ne 0 ]; then echo "FAIL $eng $n: rig exit $rc"; tail -5 "$o/rig.txt"; fail=1; continue; fi
         grep -q "rejected 0 " "$o/rig.txt" || { echo "FAIL $eng $n: rejected frames"; fail=1; }
-        strict=0
-        case $n in reheat_6km_m06 | reheat_11km_m09) strict=1 ;; esac
+        strict=1
         /usr/bin/python3 tests/rig/check_reheat.py "$o" "$eng $n" "$strict" "$TOL" || fail=1
     done
 done

@@ -105,6 +105,7 @@ void decu_test_params(decu_test_params_t *p)
     c->start_ramp_kgps2 = 0.003f;
     c->wf_min_kgps = 0.03f;
     c->wf_max_kgps = 1.6f;
+    c->wfr_max_kgps = 3.2f;
     c->vigv_deg = TAB(k_vigv_n1c, k_vigv_deg);
     c->vigv_closed_deg_at_0 = 35.0f;
     c->vigv_deg_per_frac = 40.0f;

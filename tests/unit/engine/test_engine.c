@@ -356,6 +356,9 @@ static void check_laws(const mdl_engine_data_t *dd, const mdl_engine_out_t *o, d
     case MDL_LIM_N2MAX:
         assert_true(n1c < dem + tol);
         break;
+    case MDL_LIM_WFMAX:
+        assert_true(fabs(o->wf_kgps / s->wf_max_kgps - 1.0) < tol && n1c < dem + tol);
+        break;
     case MDL_LIM_NONE:
     default:
         fail_msg("no active law");
@@ -363,6 +366,8 @@ static void check_laws(const mdl_engine_data_t *dd, const mdl_engine_out_t *o, d
     /* limits and floors respected whatever is active */
     assert_true(o->n1_pct <= s->n1_max_pct * (1 + tol) && o->n2_pct <= s->n2_max_pct * (1 + tol));
     assert_true(o->p3_pa <= s->p3_max_pa * (1 + tol) && o->tbt_k <= s->tbt_max_k * (1 + tol));
+    assert_true(o->wf_kgps <= s->wf_max_kgps * (1 + tol) &&
+                o->wfr_kgps <= s->wfr_max_kgps * (1 + tol));
     assert_true(o->n2_pct >= mdl_tab1(&s->idle_n2_pct, mach) * (1 - tol));
     assert_true(wfp3 >= mdl_tab1(&s->wfp3_min, n2c) * (1 - tol));
     /* nozzle: on the pjp/P1 line, or on a limit */
