@@ -380,6 +380,7 @@ static void check_laws(const mdl_engine_data_t *dd, const mdl_engine_out_t *o, d
     double wfr = pla < s->pla_min_rh_deg
                      ? 0.0
                      : mdl_tab1(&s->rh_frac, pla) * s->wfr_per_pjp * o->st[MDL_ST_6].pt_pa / sq;
+    wfr = fmin(wfr, s->wfr_max_kgps); /* up to the zones' capacity */
     assert_true(fabs(o->wfr_kgps - wfr) < 1e-9 * (1.0 + wfr));
 }
 

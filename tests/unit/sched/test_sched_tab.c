@@ -309,6 +309,7 @@ static void test_firmware_setpoints_match_model(void **state)
     const float pla_dry = find("schedules.pla_max_dry_deg")->v[0];
     const float pla_rh = find("schedules.pla_min_rh_deg")->v[0];
     const float kwfr = find("schedules.reheat_fuel.wfr_max_per_pjp_kgps_pa")->v[0];
+    const float wfr_cap = find("schedules.limits.wfr_max_kgps")->v[0];
     const float a8min = find("schedules.nozzle.a8_min_m2")->v[0];
     const float a8max = find("schedules.nozzle.a8_max_m2")->v[0];
     static const double fc[4][2] = {{0.0, 0.0}, {6000.0, 0.6}, {11000.0, 0.9}, {3000.0, 1.2}};
@@ -334,10 +335,12 @@ static void test_firmware_setpoints_match_model(void **state)
             const float vigv = ftab("schedules.vigv.n1c_pct", "schedules.vigv.vigv_deg", n1c);
             const float ratio =
                 ftab("schedules.nozzle.pjp_p1.n1c_pct", "schedules.nozzle.pjp_p1.ratio", n1c);
-            const float wfr = pla < pla_rh ? 0.0f
-                                           : ftab("schedules.reheat_fuel.pla_deg",
-                                                  "schedules.reheat_fuel.frac_of_max", pla) *
-                                                 kwfr * pjp / sq;
+            const float wfr_law = pla < pla_rh ? 0.0f
+                                               : ftab("schedules.reheat_fuel.pla_deg",
+                                                      "schedules.reheat_fuel.frac_of_max", pla) *
+                                                     kwfr * pjp / sq;
+            /* up to the zones' capacity (schedules.limits.wfr_max_kgps, the DECU's cap) */
+            const float wfr = fminf(wfr_law, wfr_cap);
             assert_true(fabs((double)vigv - o.vigv_deg) < 1e-4);
             if (o.limiter == MDL_LIM_N1DEM) {
                 assert_true(fabs((double)n1c / (double)dem - 1.0) < 2e-5);
