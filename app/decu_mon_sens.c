@@ -235,11 +235,26 @@ static void pair_check(decu_mon_sens_t *s, const decu_mon_cfg_t *cfg, uint32_t i
         ca->counter = ca->counter_prev;
         cb->counter = cb->counter_prev;
     }
+    /* zero-speed plausibility against the other spool: while the other
+     * spool's estimate says the engine runs (above 40 % of the reference), a
+     * lane reading zero is failed, also when its partner is lost already or
+     * reads zero too (both lanes open together): the pair check below
+     * compares the lanes only with each other */
+    const bool est_run = pr->zero_check && pr->have_est && (pr->est > (0.40f * pr->ref));
+    if (est_run) {
+        const float zlo = 0.01f * pr->ref;
+        if (fresh[0] && !ca->latched && (v[0] < zlo)) {
+            chan_fail(ca, DECU_MON_ZERO, cfg->inc_range);
+        }
+        if (fresh[1] && !cb->latched && (v[1] < zlo)) {
+            chan_fail(cb, DECU_MON_ZERO, cfg->inc_range);
+        }
+    }
     if (!fresh[0] || !fresh[1] || ca->latched || cb->latched) {
         s->xc_frames[idx] = 0u;
         return;
     }
-    if (pr->zero_check) {
+    if (pr->zero_check && !est_run) {
         const float lo = 0.01f * pr->ref;
         const float hi = 0.20f * pr->ref;
         if ((v[0] < lo) && (v[1] > hi)) {

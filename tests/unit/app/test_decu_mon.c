@@ -231,6 +231,44 @@ static void test_sens_speed_and_p3(void **state)
     assert_true(z.s.ch[DECU_SIG_P3].latched);
 }
 
+static void fail_n1_both_zero(decu_eio_in_t *in, uint32_t k)
+{
+    (void)k;
+    in->n1_rpm[0] = 0.0f;
+    in->n1_rpm[1] = 0.0f;
+}
+
+/* Both N1 lanes read zero with N2 at 15200 rpm (together, or B after A is
+ * lost): the zero-speed check against the N2 estimate fails both, and the
+ * speed-probe reversion gives N1 from N2 (the healthy 9000 rpm), not 0. */
+static void test_sens_n1_both_zero(void **state)
+{
+    (void)state;
+    static sfx_t x;
+    static decu_eio_in_t in;
+    sfx_init(&x);
+    run(&x, &in, 300u, NULL);
+    run(&x, &in, 4u, fail_n1_both_zero);
+    assert_true(x.s.ch[DECU_SIG_N1A].latched);
+    assert_true(x.s.ch[DECU_SIG_N1B].latched);
+    assert_int_equal(x.s.status[DECU_SIG_N1A], DECU_MON_ZERO);
+    assert_true(x.s.n1_synth);
+    assert_true((x.s.out.n1_rpm[0] > 8900.0f) && (x.s.out.n1_rpm[0] < 9100.0f));
+    assert_false(x.s.ch[DECU_SIG_N2A].latched);
+    assert_false(x.s.ch[DECU_SIG_N2B].latched);
+    /* one after the other: A open, latched; then B */
+    static sfx_t y;
+    sfx_init(&y);
+    run(&y, &in, 300u, NULL);
+    run(&y, &in, 4u, fail_n1a_zero);
+    assert_true(y.s.ch[DECU_SIG_N1A].latched);
+    assert_false(y.s.ch[DECU_SIG_N1B].latched);
+    run(&y, &in, 4u, fail_n1_both_zero);
+    assert_true(y.s.ch[DECU_SIG_N1B].latched);
+    assert_true(y.s.n1_synth);
+    assert_true((y.s.out.n1_rpm[0] > 8900.0f) && (y.s.out.n1_rpm[0] < 9100.0f));
+}
+
 /* Analytic redundancy of the single lanes: the engine at N2c 86.3 % (P3/P1
  * 15.1 on the steady line), sea level static, FCS total temperature
  * 288.15 K; T1, P1 and P3 agree with their estimates within the tolerance;
@@ -333,9 +371,8 @@ static void test_sens_analytic(void **state)
 int main(void)
 {
     const struct CMUnitTest tests[] = {
-        cmocka_unit_test(test_fault_ring),
-        cmocka_unit_test(test_sens_healthy_and_tbt),
-        cmocka_unit_test(test_sens_speed_and_p3),
+        cmocka_unit_test(test_fault_ring),        cmocka_unit_test(test_sens_healthy_and_tbt),
+        cmocka_unit_test(test_sens_speed_and_p3), cmocka_unit_test(test_sens_n1_both_zero),
         cmocka_unit_test(test_sens_analytic),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
