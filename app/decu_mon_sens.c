@@ -457,15 +457,15 @@ static float p1_free(const decu_mon_air_t *air)
     return p_isa_pa(air->alt_m) * powf(1.0f + (0.2f * m * m), 3.5f);
 }
 
-static float p1_estimate(const decu_mon_cfg_t *c, const decu_mon_air_t *air)
+/* P1_FREE_PA: p1_free(air), computed once by the caller */
+static float p1_estimate(const decu_mon_cfg_t *c, const decu_mon_air_t *air, float p1_free_pa)
 {
     const float m = decu_maxf(air->mach, 0.0f);
-    const float ram = powf(1.0f + (0.2f * m * m), 3.5f);
     float rec = decu_tab_lookup(&c->intake_rec, m);
     if (m > 1.0f) {
         rec *= 1.0f - (0.075f * powf(m - 1.0f, 1.35f));
     }
-    return p_isa_pa(air->alt_m) * ram * rec * (1.0f - c->duct_loss_frac);
+    return p1_free_pa * rec * (1.0f - c->duct_loss_frac);
 }
 
 static void track(float mm[2], float e)
@@ -565,8 +565,8 @@ static void analytic(decu_mon_sens_t *s, const decu_mon_sens_params_t *p, const 
     /* the intake loss is a dynamic-head loss: the tabulated one at full
      * flow, none without flow (engine off, windmilling; idle in between):
      * P1 is checked against that band */
-    a->p1_est_pa = p1_estimate(c, air);
     a->p1_free_pa = p1_free(air);
+    a->p1_est_pa = p1_estimate(c, air, a->p1_free_pa);
     if (in->press_fresh && !ch[DECU_SIG_P1].latched && (ch[DECU_SIG_P1].counter == 0u) &&
         (a->p1_est_pa > 1000.0f)) {
         a->p1_err = 0.0f;
@@ -676,7 +676,7 @@ static void temps_press(decu_mon_sens_t *s, const decu_mon_sens_params_t *p,
     s->p1_air = ch[DECU_SIG_P1].latched;
     if (s->p1_air) {
         if (air->valid) {
-            o->p1_pa = p1_estimate(p->cfg, air);
+            o->p1_pa = p1_estimate(p->cfg, air, p1_free(air));
         } else {
             o->p1_pa = ch[DECU_SIG_P1].good;
         }
